@@ -1,0 +1,122 @@
+"""The grader's results as plain data: one case, one function, one submission.
+
+These records are what the grader, the feedback pictures, the HTML page, the student-side check
+and the class summary all read. They hold decoded values only (numbers, NumPy arrays, tuples,
+``None``), never objects that came from a submission.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+#: Outcomes of one case, in the order a reader cares about them.
+STATUSES = ("pass", "fail", "error", "timeout", "crash", "missing")
+
+
+@dataclass
+class CaseResult:
+    """The verdict on one call of one student function.
+
+    Attributes
+    ----------
+    case_id : str
+        Stable id, ``"<function>/<label>"``, e.g. ``"clip_line/through-corner"``.
+    function : str
+        The contract's function name.
+    visible : bool
+        Whether students see this case in their notebook's check.
+    inputs : dict
+        Argument name -> value, as passed to the function (for display and pictures).
+    expected : Any
+        The reference's answer (``None`` for a case that expects an exception, see ``raises``).
+    returned : Any
+        The submission's decoded answer, or ``None`` when it raised, hung or crashed.
+    status : str
+        One of :data:`STATUSES`.
+    message : str
+        What was wrong, in a sentence a student understands ("" on a pass).
+    error : float or None
+        Size of the error where it is a number (e.g. the largest absolute difference, an angle in
+        radians), else ``None``.
+    raises : str or None
+        Name of the exception the contract asks for on this input (``"ValueError"``), else ``None``.
+    """
+
+    case_id: str
+    function: str
+    visible: bool
+    inputs: dict
+    expected: Any
+    returned: Any
+    status: str
+    message: str = ""
+    error: float | None = None
+    raises: str | None = None
+
+    @property
+    def passed(self) -> bool:
+        return self.status == "pass"
+
+
+@dataclass
+class FunctionResult:
+    """All cases of one graded function and the credit they earn.
+
+    Attributes
+    ----------
+    function : str
+    points : float
+        The function's share of the assignment's score.
+    score : float
+        Points earned: ``points`` times the fraction of cases passed.
+    cases : list of CaseResult
+    diagnosis : str or None
+        A misconception id from the contract, or ``None`` (always ``None`` on full credit).
+    explanation : str or None
+        The diagnosis as a sentence with a pointer to the lecture section.
+    """
+
+    function: str
+    points: float
+    score: float
+    cases: list[CaseResult] = field(default_factory=list)
+    diagnosis: str | None = None
+    explanation: str | None = None
+
+    @property
+    def full_credit(self) -> bool:
+        return self.score >= self.points - 1e-9
+
+
+@dataclass
+class AssignmentResult:
+    """One submission graded against one assignment.
+
+    Attributes
+    ----------
+    assignment : str
+        One of :data:`autograder.ASSIGNMENTS`.
+    functions : list of FunctionResult
+    notes : list of str
+        What the student and the instructor must know beyond the cases: a cell that failed, a
+        magic that was refused, a submission that could not be read, a weaker sandbox.
+    confinement : str
+        ``"bubblewrap"`` or the name of the weaker fallback that ran the code.
+    seed : int or None
+        The seed of the hidden random cases.
+    """
+
+    assignment: str
+    functions: list[FunctionResult] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
+    confinement: str = "bubblewrap"
+    seed: int | None = None
+
+    @property
+    def score(self) -> float:
+        return sum(f.score for f in self.functions)
+
+    @property
+    def max_score(self) -> float:
+        return sum(f.points for f in self.functions)

@@ -1,0 +1,30 @@
+# conda equivalent of pyproject.toml (dependencies and the test extra); tests/test_environment.py
+# keeps the two in step.
+name: rotations-course-kit
+channels:
+  - conda-forge
+dependencies:
+  - python=3.11
+  - pip
+  - numpy>=2.4
+  - matplotlib>=3.11
+  - pyvista>=0.49
+  - vtk>=9.7
+  - nbgrader>=0.9.6
+  - jupyterlab>=4.6
+  - notebook>=7.6
+  - nbformat>=5.11
+  - nbclient>=0.11
+  - nbconvert>=7.18
+  - ipykernel>=7.4
+  - jupytext>=1.19
+  - anywidget>=0.11
+  - dask>=2026.11
+  - distributed>=2026.11
+  - pytest>=9.2
+  - hypothesis>=6.173
+  - scipy>=1.17
+  - shapely>=2.2
+  - playwright>=1.66
+  - pip:
+      - -e .

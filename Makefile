@@ -25,7 +25,7 @@ test: $(STAMP)
 	$(PY) -m pytest
 
 lectures: $(STAMP)
-	$(PY) -m autograder lectures --out build/lectures
+	$(PY) lectures/build.py --out build/lectures
 
 bench: $(STAMP)
 	$(PY) -m autograder bench

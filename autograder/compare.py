@@ -1,0 +1,778 @@
+"""Comparisons that know the mathematics: one answer against the expected one.
+
+Every check is layered the way a reader would check by hand (PrairieLearn's order): is there a
+value at all, is it the right kind of thing, the right shape, numbers, finite — and only then
+are the values close, with the absolute and relative tolerances stated per case. Where the
+contract allows several right answers the comparison accepts all of them: ``q`` and ``-q`` are
+one rotation, Euler angles are judged through their matrix and ranges, a clipped polygon is a
+region with an orientation (any start vertex, repeats, bridges), and a segment that only touches
+the window may be ``None`` or that point twice.
+
+The grader, the student-side check and the tests all use :func:`compare`. It never raises: a
+string, a dict or a NaN gives a failed :class:`Verdict` whose message says what was wrong.
+
+This module ships to students, so it imports NumPy and the standard library only.
+
+Examples
+--------
+>>> compare("quaternion", [0, 0, 0, 1], [0, 0, 0, -1]).ok
+True
+>>> compare("array", [1.0, 2.0, 3.0], [1.0, 2.0]).message
+'expected shape (3,), got shape (2,)'
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Callable
+
+import numpy as np
+
+__all__ = [
+    "COMPARISONS",
+    "DEFAULT_TOLERANCE",
+    "Raised",
+    "UNPREDICTABLE",
+    "Verdict",
+    "compare",
+    "euler_matrix",
+    "same",
+]
+
+#: The tolerance of a case that states none: absolute plus relative to the expected value.
+DEFAULT_TOLERANCE = {"atol": 1e-9, "rtol": 1e-7}
+
+#: Stands for "any answer, right or wrong" in a misconception model's output: the misconception
+#: fails here, but in a way that depends on rounding (NaN, a wrong matrix, a blow-up).
+UNPREDICTABLE = "<unpredictable>"
+
+
+@dataclass
+class Verdict:
+    """The outcome of one comparison.
+
+    Attributes
+    ----------
+    ok : bool
+        Whether the returned value is accepted.
+    message : str
+        What was wrong, in a sentence a student understands; ``""`` when ``ok``.
+    error : float or None
+        Size of the error where it is a number (largest absolute difference, an angle in
+        radians, an area), else ``None``.
+    """
+
+    ok: bool
+    message: str = ""
+    error: float | None = None
+
+
+@dataclass(frozen=True)
+class Raised:
+    """Stands for a call that raised instead of returning.
+
+    Attributes
+    ----------
+    name : str
+        The exception's class name, e.g. ``"ValueError"``.
+    message : str
+        Its message.
+    """
+
+    name: str
+    message: str = ""
+
+
+class _Failed(Exception):
+    """Carries a failed verdict out of the layered checks."""
+
+    def __init__(self, message: str, error: float | None = None):
+        super().__init__(message)
+        self.verdict = Verdict(False, message, error)
+
+
+# --------------------------------------------------------------------------- describing values
+
+
+def _fmt(value: Any) -> str:
+    """A short, readable rendering of a value for a message."""
+    if isinstance(value, np.ndarray) or (
+        isinstance(value, (list, tuple)) and value and all(_is_real(v) for v in value)
+    ):
+        try:
+            array = np.asarray(value, dtype=float)
+            text = np.array2string(array, precision=6, suppress_small=True, separator=", ",
+                                   max_line_width=10_000)
+            return text.replace("\n", "")
+        except (TypeError, ValueError):
+            pass
+    if isinstance(value, float):
+        return f"{value:.6g}"
+    text = repr(value)
+    return text if len(text) <= 80 else text[:77] + "..."
+
+
+def _kind_of(value: Any) -> str:
+    """What a value is, in words: "None", "a str", "an array of shape (3,)"."""
+    if value is None:
+        return "None"
+    if isinstance(value, Raised):
+        return f"an exception ({value.name})"
+    if isinstance(value, np.ndarray):
+        return f"an array of shape {value.shape}"
+    name = type(value).__name__
+    article = "an" if name[:1] in "aeiou" else "a"
+    return f"{article} {name}"
+
+
+def _is_real(value: Any) -> bool:
+    return isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(
+        value, (bool, np.bool_)
+    )
+
+
+# --------------------------------------------------------------------------- layered checks
+
+
+def _present(returned: Any, what: str) -> None:
+    """Layer 1: there is a value, not an exception or None."""
+    if isinstance(returned, Raised):
+        detail = f": {returned.message}" if returned.message else ""
+        raise _Failed(f"raised {returned.name}{detail}")
+    if returned is None:
+        raise _Failed(f"returned None, expected {what}")
+    if isinstance(returned, str) and returned == UNPREDICTABLE:
+        raise _Failed("gave no definite answer")
+
+
+def _numbers(returned: Any, what: str) -> np.ndarray:
+    """Layers 1-3: a value that reads as an array of real numbers (not str, dict, bool, complex)."""
+    _present(returned, what)
+    if isinstance(returned, (str, bytes, dict, set, frozenset)):
+        raise _Failed(f"expected {what}, got {_kind_of(returned)}: {_fmt(returned)}")
+    try:
+        array = np.asarray(returned)
+    except (TypeError, ValueError, OverflowError):
+        raise _Failed(f"expected {what}, got {_kind_of(returned)} that is not an array of numbers")
+    kind = array.dtype.kind
+    if kind == "b":
+        raise _Failed(f"expected {what}, got booleans: {_fmt(returned)}")
+    if kind == "c":
+        raise _Failed(f"expected {what}, got complex numbers: {_fmt(returned)}")
+    if kind == "O":
+        try:
+            array = array.astype(float)
+        except (TypeError, ValueError):
+            raise _Failed(
+                f"expected {what}, got {_kind_of(returned)} holding something that is not a number"
+            )
+    elif kind not in "iuf":
+        raise _Failed(f"expected {what}, got {_kind_of(returned)} of {array.dtype} values")
+    return array.astype(float)
+
+
+def _shaped(returned: Any, shape: tuple, what: str) -> np.ndarray:
+    """Layers 1-4: numbers of the expected shape."""
+    array = _numbers(returned, what)
+    if array.shape != tuple(shape):
+        raise _Failed(f"expected shape {tuple(shape)}, got shape {array.shape}")
+    return array
+
+
+def _finite(array: np.ndarray) -> None:
+    """Layer 5: no NaN or infinity."""
+    if not np.all(np.isfinite(array)):
+        bad = "NaN" if np.any(np.isnan(array)) else "infinity"
+        raise _Failed(f"contains {bad}: {_fmt(array)}")
+
+
+def _tolerance(options: dict) -> tuple[float, float]:
+    atol = float(options.get("atol", DEFAULT_TOLERANCE["atol"]))
+    rtol = float(options.get("rtol", DEFAULT_TOLERANCE["rtol"]))
+    return atol, rtol
+
+
+def _within(expected: np.ndarray, returned: np.ndarray, atol: float, rtol: float):
+    """Whether every entry is within ``atol + rtol * |expected|``; and the largest difference."""
+    difference = np.abs(returned - expected)
+    error = float(difference.max()) if difference.size else 0.0
+    return bool(np.all(difference <= atol + rtol * np.abs(expected))), error
+
+
+def _values(expected: np.ndarray, returned: np.ndarray, atol: float, rtol: float) -> float:
+    """Layer 6: the values, within the stated tolerances; returns the error."""
+    ok, error = _within(expected, returned, atol, rtol)
+    if not ok:
+        raise _Failed(
+            f"off by {error:.3g} (allowed {atol:g} + {rtol:g}·|expected|): "
+            f"expected {_fmt(expected)}, got {_fmt(returned)}",
+            error,
+        )
+    return error
+
+
+# --------------------------------------------------------------------------- plain kinds
+
+
+def _array(expected, returned, **options) -> Verdict:
+    want = np.asarray(expected, dtype=float)
+    got = _shaped(returned, want.shape, f"an array of shape {want.shape}")
+    _finite(got)
+    return Verdict(True, "", _values(want, got, *_tolerance(options)))
+
+
+def _scalar(expected, returned, **options) -> Verdict:
+    if isinstance(returned, (bool, np.bool_)):
+        raise _Failed(f"expected a number, got a bool ({returned})")
+    got = _numbers(returned, "a number")
+    if got.shape != ():
+        raise _Failed(f"expected a single number, got an array of shape {got.shape}")
+    _finite(got)
+    return Verdict(True, "", _values(np.asarray(float(expected)), got, *_tolerance(options)))
+
+
+def _int(expected, returned, **options) -> Verdict:
+    _present(returned, "an int")
+    if isinstance(returned, (bool, np.bool_)) or not isinstance(returned, (int, np.integer)):
+        if isinstance(returned, np.ndarray) and returned.shape == () and returned.dtype.kind in "iu":
+            returned = int(returned)
+        else:
+            raise _Failed(f"expected an int, got {_kind_of(returned)}: {_fmt(returned)}")
+    want, got = int(expected), int(returned)
+    if got != want:
+        bits = f" ({got:04b})" if 0 <= got < 16 else ""
+        raise _Failed(f"expected {want} ({want:04b}), got {got}{bits}", float(abs(got - want)))
+    return Verdict(True, "", 0.0)
+
+
+def _bool(expected, returned, **options) -> Verdict:
+    _present(returned, "True or False")
+    if isinstance(returned, np.ndarray) and returned.shape == () and returned.dtype.kind == "b":
+        returned = bool(returned)
+    if not isinstance(returned, (bool, np.bool_)):
+        raise _Failed(f"expected True or False, got {_kind_of(returned)}: {_fmt(returned)}")
+    if bool(returned) != bool(expected):
+        raise _Failed(f"expected {bool(expected)}, got {bool(returned)}")
+    return Verdict(True, "", None)
+
+
+def _raises(expected, returned, **options) -> Verdict:
+    """The call must raise the named exception (``expected``, e.g. ``"ValueError"``)."""
+    name = str(expected or options.get("raises") or "ValueError")
+    if isinstance(returned, Raised):
+        if returned.name == name:
+            return Verdict(True, "", None)
+        raise _Failed(f"expected {name} for this bad input, but it raised {returned.name}")
+    raise _Failed(f"expected {name} for this bad input, but it returned {_fmt(returned)}")
+
+
+# --------------------------------------------------------------------------- rotations
+
+
+def _rotation_angle_between_quaternions(a: np.ndarray, b: np.ndarray) -> float | None:
+    na, nb = np.linalg.norm(a), np.linalg.norm(b)
+    if na == 0 or nb == 0:
+        return None
+    dot = min(1.0, abs(float(np.dot(a / na, b / nb))))
+    return 2.0 * math.acos(dot)
+
+
+def _quaternion_message(want: np.ndarray, got: np.ndarray, error: float, tolerance: str) -> str:
+    parts = [f"off by {error:.3g} ({tolerance}): expected ±{_fmt(want)}, got {_fmt(got)}"]
+    norm = float(np.linalg.norm(got))
+    if abs(norm - 1.0) > 1e-6:
+        parts.append(f"its norm is {norm:.6g}, not 1")
+    angle = _rotation_angle_between_quaternions(want, got)
+    if angle is not None and angle > 1e-9:
+        parts.append(f"as rotations they differ by {angle:.3g} rad ({math.degrees(angle):.3g}°)")
+    return "; ".join(parts)
+
+
+def _quaternion(expected, returned, *, either_sign: bool = True, **options) -> Verdict:
+    want = np.asarray(expected, dtype=float)
+    got = _shaped(returned, (4,), "a quaternion: an array of shape (4,), [x, y, z, w]")
+    _finite(got)
+    atol, rtol = _tolerance(options)
+    ok, error = _within(want, got, atol, rtol)
+    if not ok and either_sign:
+        ok_flipped, error_flipped = _within(-want, got, atol, rtol)
+        ok, error = ok_flipped, min(error, error_flipped)
+    if not ok:
+        allowed = f"allowed {atol:g} + {rtol:g}·|expected|"
+        message = _quaternion_message(want, got, error, allowed)
+        if not either_sign:
+            message = message.replace("±", "", 1)
+            if _within(-want, got, atol, rtol)[0]:
+                message = f"returned −q where exactly q is asked for: expected {_fmt(want)}"
+        raise _Failed(message, error)
+    return Verdict(True, "", error)
+
+
+def _quaternion_signed(expected, returned, **options) -> Verdict:
+    return _quaternion(expected, returned, either_sign=False, **options)
+
+
+def _quaternion_path(expected, returned, **options) -> Verdict:
+    """Rows of quaternions (slerp at an array of t), each row up to its sign."""
+    want = np.asarray(expected, dtype=float)
+    got = _shaped(returned, want.shape, f"an array of shape {want.shape}, one quaternion per t")
+    _finite(got)
+    atol, rtol = _tolerance(options)
+    worst, worst_row = 0.0, None
+    for row, (w, g) in enumerate(zip(want, got)):
+        ok_plus, err_plus = _within(w, g, atol, rtol)
+        ok_minus, err_minus = _within(-w, g, atol, rtol)
+        error = min(err_plus, err_minus)
+        if not (ok_plus or ok_minus) and (worst_row is None or error > worst):
+            worst, worst_row = error, row
+        elif worst_row is None:
+            worst = max(worst, error)
+    if worst_row is not None:
+        message = _quaternion_message(want[worst_row], got[worst_row], worst,
+                                      f"allowed {atol:g} + {rtol:g}·|expected|")
+        raise _Failed(f"row {worst_row} (t number {worst_row + 1}) is {message}", worst)
+    return Verdict(True, "", worst)
+
+
+def _rotation_matrix(expected, returned, **options) -> Verdict:
+    want = np.asarray(expected, dtype=float)
+    got = _shaped(returned, want.shape, f"a matrix of shape {want.shape}")
+    _finite(got)
+    atol, rtol = _tolerance(options)
+    ok, error = _within(want, got, atol, rtol)
+    if ok:
+        return Verdict(True, "", error)
+    parts = [f"off by {error:.3g} (allowed {atol:g} + {rtol:g}·|expected|): "
+             f"expected {_fmt(want)}, got {_fmt(got)}"]
+    if got.shape == (3, 3):
+        drift = float(np.abs(got.T @ got - np.eye(3)).max())
+        if drift > 1e-6:
+            parts.append(f"it is not a rotation (RᵀR differs from I by {drift:.3g})")
+        elif np.linalg.det(got) < 0:
+            parts.append("it is a reflection (determinant −1), not a rotation")
+        else:
+            cosine = (np.trace(want.T @ got) - 1.0) / 2.0
+            angle = math.acos(max(-1.0, min(1.0, cosine)))
+            parts.append(f"as rotations they differ by {angle:.3g} rad ({math.degrees(angle):.3g}°)")
+            if np.abs(got - want.T).max() <= atol + rtol:
+                parts.append("it is the transpose of the expected matrix")
+    raise _Failed("; ".join(parts), error)
+
+
+def _axis_matrix(axis: str, theta: float) -> np.ndarray:
+    c, s = math.cos(theta), math.sin(theta)
+    if axis == "x":
+        return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
+    if axis == "y":
+        return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def euler_matrix(angles, order: str = "xyz") -> np.ndarray:
+    """The matrix of extrinsic Euler angles, built independently of the reference.
+
+    Parameters
+    ----------
+    angles : array-like, shape (3,)
+        ``angles[i]`` turns about the fixed world axis ``order[i]``, radians.
+    order : str
+        One of the six Tait–Bryan orders, e.g. ``"xyz"``: ``R = Rz(c) @ Ry(b) @ Rx(a)``.
+
+    Returns
+    -------
+    numpy.ndarray, shape (3, 3)
+    """
+    matrix = np.eye(3)
+    for axis, angle in zip(order, np.asarray(angles, dtype=float)):
+        matrix = _axis_matrix(axis, float(angle)) @ matrix
+    return matrix
+
+
+def _euler(expected, returned, *, order: str = "xyz", validity: bool = True, **options) -> Verdict:
+    got = _shaped(returned, (3,), "three angles: an array of shape (3,)")
+    _finite(got)
+    atol, rtol = _tolerance(options)
+    if validity:
+        slack = 1e-9
+        if abs(got[1]) > math.pi / 2 + slack:
+            raise _Failed(
+                f"the middle angle {got[1]:.6g} is outside [−π/2, π/2]",
+                float(abs(got[1]) - math.pi / 2),
+            )
+        for index in (0, 2):
+            if abs(got[index]) > math.pi + slack:
+                raise _Failed(
+                    f"angle {index} ({got[index]:.6g}) is outside [−π, π]",
+                    float(abs(got[index]) - math.pi),
+                )
+    want_matrix = euler_matrix(expected, order)
+    got_matrix = euler_matrix(got, order)
+    ok, error = _within(want_matrix, got_matrix, atol, rtol)
+    if not ok:
+        cosine = (np.trace(want_matrix.T @ got_matrix) - 1.0) / 2.0
+        angle = math.acos(max(-1.0, min(1.0, cosine)))
+        raise _Failed(
+            f"euler_to_matrix(angles, {order!r}) is off by {error:.3g} from the expected matrix "
+            f"(a turn of {angle:.3g} rad apart): expected angles like {_fmt(np.asarray(expected))}, "
+            f"got {_fmt(got)}",
+            error,
+        )
+    return Verdict(True, "", error)
+
+
+def _axis_angle(expected, returned, *, validity: bool = True, **options) -> Verdict:
+    """An ``(axis, angle)`` pair: angle 0 takes any axis, angle π takes the axis up to sign."""
+    _present(returned, "a pair (axis, angle)")
+    if not isinstance(returned, (tuple, list)) or len(returned) != 2:
+        raise _Failed(f"expected a pair (axis, angle), got {_kind_of(returned)}: {_fmt(returned)}")
+    want_axis = np.asarray(expected[0], dtype=float)
+    want_angle = float(expected[1])
+    got_axis = _shaped(returned[0], (3,), "an axis of shape (3,)")
+    if isinstance(returned[1], (bool, np.bool_)):
+        raise _Failed("expected the angle as a number, got a bool")
+    got_angle = _numbers(returned[1], "the angle as a number")
+    if got_angle.shape != ():
+        raise _Failed(f"expected the angle as a single number, got shape {got_angle.shape}")
+    got_angle = float(got_angle)
+    _finite(np.append(got_axis, got_angle))
+    atol, rtol = _tolerance(options)
+    axis_atol = float(options.get("axis_atol", 1e-7))
+    if validity:
+        norm = float(np.linalg.norm(got_axis))
+        if abs(norm - 1.0) > axis_atol:
+            raise _Failed(f"the axis has length {norm:.6g}, not 1", abs(norm - 1.0))
+        if not (-atol <= got_angle <= math.pi + atol):
+            raise _Failed(f"the angle {got_angle:.6g} is outside [0, π]", None)
+    angle_error = abs(got_angle - want_angle)
+    if angle_error > atol + rtol * abs(want_angle):
+        raise _Failed(
+            f"the angle is off by {angle_error:.3g} rad: expected {want_angle:.9g}, "
+            f"got {got_angle:.9g}",
+            angle_error,
+        )
+    if want_angle <= atol:
+        return Verdict(True, "", angle_error)
+    axis_error = float(np.abs(got_axis - want_axis).max())
+    if abs(math.pi - want_angle) <= atol:
+        axis_error = min(axis_error, float(np.abs(got_axis + want_axis).max()))
+    if axis_error > axis_atol:
+        hint = ""
+        if float(np.abs(got_axis + want_axis).max()) <= axis_atol:
+            hint = " (the axis points the opposite way)"
+        raise _Failed(
+            f"the axis is off by {axis_error:.3g}{hint}: expected {_fmt(want_axis)}, "
+            f"got {_fmt(got_axis)}",
+            axis_error,
+        )
+    return Verdict(True, "", max(angle_error, axis_error))
+
+
+# --------------------------------------------------------------------------- clipping
+
+
+def _point(value: Any, what: str) -> np.ndarray:
+    point = _shaped(value, (2,), what)
+    _finite(point)
+    return point
+
+
+def _segment_or_none(expected, returned, *, touch=None, **options) -> Verdict:
+    """clip_line's answer: ``None`` or ``(q0, q1)`` in the direction p0 → p1.
+
+    ``touch``, when the case gives it, is the one point where the segment touches the window:
+    then ``None`` and that point twice are both right.
+    """
+    atol, rtol = _tolerance(options)
+    if isinstance(returned, Raised):
+        _present(returned, "")
+    if touch is not None:
+        if returned is None:
+            return Verdict(True, "", None)
+        pair = _pair(returned)
+        target = np.asarray(touch, dtype=float)
+        error = max(_within(target, pair[0], atol, rtol)[1], _within(target, pair[1], atol, rtol)[1])
+        if all(_within(target, q, atol, rtol)[0] for q in pair):
+            return Verdict(True, "", error)
+        raise _Failed(
+            f"the segment only touches the window at {_fmt(target)}: expected None or that point "
+            f"twice, got ({_fmt(pair[0])}, {_fmt(pair[1])})",
+            error,
+        )
+    if expected is None:
+        if returned is None:
+            return Verdict(True, "", None)
+        pair = _pair(returned)
+        raise _Failed(
+            f"expected None (no part of the segment is visible), got ({_fmt(pair[0])}, "
+            f"{_fmt(pair[1])})"
+        )
+    want = [np.asarray(q, dtype=float) for q in expected]
+    if returned is None:
+        raise _Failed(
+            f"returned None, but part of the segment is visible: expected "
+            f"({_fmt(want[0])}, {_fmt(want[1])})"
+        )
+    pair = _pair(returned)
+    ok0, err0 = _within(want[0], pair[0], atol, rtol)
+    ok1, err1 = _within(want[1], pair[1], atol, rtol)
+    if ok0 and ok1:
+        return Verdict(True, "", max(err0, err1))
+    error = max(err0, err1)
+    if _within(want[0], pair[1], atol, rtol)[0] and _within(want[1], pair[0], atol, rtol)[0]:
+        raise _Failed(
+            f"the visible part runs the wrong way: expected ({_fmt(want[0])}, {_fmt(want[1])}) "
+            f"from p0 towards p1, got it from p1 towards p0",
+            error,
+        )
+    raise _Failed(
+        f"off by {error:.3g} (allowed {atol:g} + {rtol:g}·|expected|): expected "
+        f"({_fmt(want[0])}, {_fmt(want[1])}), got ({_fmt(pair[0])}, {_fmt(pair[1])})",
+        error,
+    )
+
+
+def _pair(returned: Any) -> list[np.ndarray]:
+    if isinstance(returned, np.ndarray) and returned.shape == (2, 2):
+        return [_point(returned[0], "a point"), _point(returned[1], "a point")]
+    if not isinstance(returned, (tuple, list)) or len(returned) != 2:
+        raise _Failed(f"expected None or a pair (q0, q1) of points, got {_kind_of(returned)}: "
+                      f"{_fmt(returned)}")
+    return [_point(q, "each end as an array of shape (2,)") for q in returned]
+
+
+def _vertices(value: Any, what: str) -> np.ndarray:
+    _present(value, what)
+    if isinstance(value, (list, tuple)) and len(value) == 0:
+        return np.zeros((0, 2))
+    array = _numbers(value, what)
+    if array.size == 0:
+        return np.zeros((0, 2))
+    if array.ndim != 2 or array.shape[1] != 2:
+        raise _Failed(f"expected {what}, got shape {array.shape}")
+    _finite(array)
+    return array
+
+
+def _signed_area(vertices: np.ndarray) -> float:
+    if len(vertices) < 3:
+        return 0.0
+    x, y = vertices[:, 0], vertices[:, 1]
+    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))
+
+
+def _winding(points: np.ndarray, vertices: np.ndarray) -> np.ndarray:
+    """Winding number of each point about the closed polygon (bridges and repeats add nothing)."""
+    if len(vertices) < 2:
+        return np.zeros(len(points), dtype=int)
+    a, b = vertices, np.roll(vertices, -1, axis=0)
+    px, py = points[:, :1], points[:, 1:]
+    cross = (b[:, 0] - a[:, 0]) * (py - a[:, 1]) - (px - a[:, 0]) * (b[:, 1] - a[:, 1])
+    upward = (a[:, 1] <= py) & (b[:, 1] > py) & (cross > 0)
+    downward = (a[:, 1] > py) & (b[:, 1] <= py) & (cross < 0)
+    return upward.sum(axis=1) - downward.sum(axis=1)
+
+
+def _distance_to_edges(points: np.ndarray, vertices: np.ndarray) -> np.ndarray:
+    if len(vertices) == 0:
+        return np.full(len(points), np.inf)
+    a, b = vertices, np.roll(vertices, -1, axis=0)
+    edge = b - a
+    length2 = np.maximum((edge**2).sum(axis=1), 1e-300)
+    rel = points[:, None, :] - a[None, :, :]
+    t = np.clip((rel * edge[None]).sum(axis=2) / length2, 0.0, 1.0)
+    nearest = a[None] + t[..., None] * edge[None]
+    return np.sqrt(((points[:, None, :] - nearest) ** 2).sum(axis=2)).min(axis=1)
+
+
+def _region_difference(want: np.ndarray, got: np.ndarray, slack: float) -> float:
+    """Estimated area where the two winding-number fields differ (sampled on a fine grid).
+
+    Samples within ``slack`` of either outline are skipped, so that rounding of the vertices
+    does not count as a different region.
+    """
+    present = [v for v in (want, got) if len(v)]
+    if not present:
+        return 0.0
+    both = np.vstack(present)
+    low, high = both.min(axis=0), both.max(axis=0)
+    span = np.maximum(high - low, 1e-12)
+    steps = 64
+    # Irrational offsets keep samples off the round coordinates that windows and vertices use.
+    u = (np.arange(steps) + 0.5 + 0.1234567 * math.sqrt(2) % 0.3) / steps
+    v = (np.arange(steps) + 0.5 + 0.2345678 * math.sqrt(3) % 0.3) / steps
+    gx, gy = np.meshgrid(low[0] + u * span[0], low[1] + v * span[1])
+    points = np.column_stack([gx.ravel(), gy.ravel()])
+    differs = _winding(points, want) != _winding(points, got)
+    if np.any(differs):
+        near = np.minimum(_distance_to_edges(points[differs], want),
+                          _distance_to_edges(points[differs], got)) <= slack
+        count = int(np.count_nonzero(~near))
+    else:
+        count = 0
+    return count * float(span[0] * span[1]) / steps**2
+
+
+def _empty_region(vertices: np.ndarray, area: float, area_tol: float, slack: float) -> bool:
+    """Whether the outline encloses nothing (no vertices, or only zero-area back-and-forth)."""
+    if len(vertices) == 0:
+        return True
+    return abs(area) <= area_tol and _region_difference(np.zeros((0, 2)), vertices, slack) == 0
+
+
+def _perimeter(vertices: np.ndarray) -> float:
+    if len(vertices) < 2:
+        return 0.0
+    return float(np.sqrt(((np.roll(vertices, -1, axis=0) - vertices) ** 2).sum(axis=1)).sum())
+
+
+def _polygon_region(expected, returned, **options) -> Verdict:
+    """clip_polygon's answer as an oriented region: the same winding number everywhere.
+
+    Any start vertex, repeated consecutive vertices and zero-area bridges leave the winding
+    number unchanged; the wrong orientation negates it.
+    """
+    want = _vertices(expected, "a list of (x, y) vertices")
+    got = _vertices(returned, "a list of (x, y) vertices, or [] when nothing is inside")
+    atol, rtol = _tolerance(options)
+    scale = float(np.abs(np.vstack([want, got, np.zeros((1, 2))])).max()) or 1.0
+    position_tol = atol + rtol * scale
+    area_tol = position_tol * max(_perimeter(want) + _perimeter(got), 1e-12) * 2.0
+    want_area, got_area = _signed_area(want), _signed_area(got)
+    if _empty_region(want, want_area, area_tol, position_tol):
+        if len(got) == 0 or _empty_region(got, got_area, area_tol, position_tol):
+            return Verdict(True, "", abs(got_area))
+        raise _Failed(
+            f"expected [] (nothing is inside), got {len(got)} vertices enclosing area "
+            f"{abs(got_area):.6g}",
+            abs(got_area),
+        )
+    if len(got) == 0:
+        raise _Failed(f"returned [], but part of the polygon is inside (area {abs(want_area):.6g})",
+                      abs(want_area))
+    area_error = abs(got_area - want_area)
+    difference = _region_difference(want, got, position_tol)
+    if area_error <= area_tol and difference == 0:
+        return Verdict(True, "", area_error)
+    if abs(got_area + want_area) <= area_tol and _region_difference(want[::-1], got,
+                                                                   position_tol) == 0:
+        turn = "counter-clockwise" if want_area > 0 else "clockwise"
+        raise _Failed(
+            f"the right region, but it runs the other way round: the input is {turn}, and the "
+            f"clipped polygon must keep its orientation",
+            abs(got_area - want_area),
+        )
+    error = max(area_error, difference)
+    raise _Failed(
+        f"a different region: expected signed area {want_area:.6g}, got {got_area:.6g}; the "
+        f"regions differ over about {difference:.3g} square units; expected {_fmt(want)}, "
+        f"got {_fmt(got)}",
+        error,
+    )
+
+
+# --------------------------------------------------------------------------- the table
+
+
+def _guarded(check: Callable[..., Verdict]) -> Callable[..., Verdict]:
+    def run(expected, returned, **options) -> Verdict:
+        try:
+            return check(expected, returned, **options)
+        except _Failed as failed:
+            return failed.verdict
+        except Exception as exc:  # a value no layer foresaw: a failed verdict, never a crash
+            return Verdict(False, f"could not be compared ({type(exc).__name__}): "
+                                  f"got {_kind_of(returned)}", None)
+
+    run.__name__ = check.__name__.lstrip("_")
+    run.__doc__ = check.__doc__
+    return run
+
+
+#: comparison kind -> ``check(expected, returned, **options) -> Verdict``
+COMPARISONS: dict[str, Callable[..., Verdict]] = {
+    name: _guarded(check)
+    for name, check in {
+        "array": _array,
+        "scalar": _scalar,
+        "int": _int,
+        "bool": _bool,
+        "raises": _raises,
+        "quaternion": _quaternion,
+        "quaternion_signed": _quaternion_signed,
+        "quaternion_path": _quaternion_path,
+        "rotation_matrix": _rotation_matrix,
+        "euler": _euler,
+        "axis_angle": _axis_angle,
+        "segment_or_none": _segment_or_none,
+        "polygon_region": _polygon_region,
+    }.items()
+}
+
+
+def compare(kind: str, expected: Any, returned: Any, **options) -> Verdict:
+    """Judge ``returned`` against ``expected`` with the comparison ``kind``.
+
+    Parameters
+    ----------
+    kind : str
+        A key of :data:`COMPARISONS`.
+    expected : Any
+        The reference's answer (for ``"raises"``, the exception's name).
+    returned : Any
+        The submission's decoded answer; a :class:`Raised` when the call raised.
+    **options
+        ``atol`` and ``rtol`` (absolute and relative tolerance); ``order`` for ``"euler"``;
+        ``touch`` for ``"segment_or_none"``; ``axis_atol`` for ``"axis_angle"``.
+
+    Returns
+    -------
+    Verdict
+        Never raises; an unknown kind or an unreadable value gives a failed verdict.
+    """
+    check = COMPARISONS.get(kind)
+    if check is None:
+        return Verdict(False, f"unknown comparison {kind!r}", None)
+    return check(expected, returned, **options)
+
+
+def _non_finite(value: Any) -> bool | None:
+    """True if value holds NaN/inf, False if all finite numbers, None if not numeric."""
+    try:
+        array = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        if isinstance(value, (tuple, list)):
+            parts = [_non_finite(part) for part in value]
+            if any(part is None for part in parts):
+                return None
+            return any(parts)
+        return None
+    return bool(not np.all(np.isfinite(array)))
+
+
+def same(kind: str, model: Any, returned: Any, **options) -> bool:
+    """Whether two answers agree under ``kind``'s notion of equal, validity checks aside.
+
+    Used by the diagnosis to ask "is this the answer the misconception gives?": ranges and unit
+    length are not checked (the misconception may break them), NaN agrees with NaN, and an
+    exception agrees with the same exception.
+    """
+    if isinstance(model, Raised) or isinstance(returned, Raised):
+        return (isinstance(model, Raised) and isinstance(returned, Raised)
+                and model.name == returned.name)
+    if model is None or returned is None:
+        return model is None and returned is None
+    if kind in ("int", "bool"):
+        return compare(kind, model, returned).ok
+    model_nan, returned_nan = _non_finite(model), _non_finite(returned)
+    if model_nan or returned_nan:
+        if not (model_nan and returned_nan):
+            return False
+        try:
+            return np.shape(np.asarray(model, dtype=float)) == np.shape(
+                np.asarray(returned, dtype=float))
+        except (TypeError, ValueError):
+            return False
+    if kind in ("euler", "axis_angle"):
+        return compare(kind, model, returned, validity=False, **options).ok
+    return compare(kind, model, returned, **options).ok

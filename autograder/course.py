@@ -1,0 +1,114 @@
+"""The kit's nbgrader course directory: ``source/`` with the four assignments and the config.
+
+:func:`make_course` writes a directory in nbgrader's standard layout, ready for
+``nbgrader generate_assignment <assignment>``, ``autograde``, ``generate_feedback``, ``export``
+and the formgrader::
+
+    COURSE/
+      nbgrader_config.py            the kit's settings (:data:`CONFIG_TEMPLATE`)
+      gradebook.db                  with the four assignments registered, in the course order
+      source/<assignment>/          copied from assignments/<assignment>/
+
+The later step folders (``release/``, ``submitted/``, ``autograded/``, ``feedback/``) are made by
+nbgrader itself as the steps run.
+"""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+from . import ASSIGNMENTS
+
+REPO = Path(__file__).resolve().parents[1]
+ASSIGNMENTS_DIR = REPO / "assignments"
+COURSE_ID = "rotations-course"
+#: Seconds one notebook cell may run in ``autograde`` before nbgrader stops it.
+CELL_TIMEOUT = 60
+
+#: The stub left where a solution was: it fails loudly, and names what is missing.
+CODE_STUB = "raise NotImplementedError()"
+
+CONFIG_TEMPLATE = '''\
+"""nbgrader settings of the rotations course kit (written by autograder.course.make_course)."""
+
+c = get_config()  # noqa: F821 (nbgrader provides get_config)
+
+c.CourseDirectory.course_id = {course_id!r}
+c.CourseDirectory.root = __import__("os").path.dirname(__import__("os").path.abspath(__file__))
+
+# Solutions become a stub that fails loudly; hidden tests disappear from the release.
+c.ClearSolutions.code_stub = {{"python": {code_stub!r}}}
+c.ClearSolutions.text_stub = "YOUR ANSWER HERE"
+c.ClearSolutions.enforce_metadata = True
+c.ClearHiddenTests.enforce_metadata = True
+
+# Every notebook runs in the kit's Python kernel, with a time limit per cell.
+c.ExecutePreprocessor.kernel_name = "python3"
+c.ExecutePreprocessor.timeout = {timeout}
+c.ExecutePreprocessor.interrupt_on_timeout = True
+c.Execute.timeout = {timeout}
+c.Execute.interrupt_on_timeout = True
+c.Execute.execute_retries = 0
+# Kernels inherit this process's environment: pictures are drawn off-screen while grading.
+__import__("os").environ.setdefault("MPLBACKEND", "Agg")
+__import__("os").environ.setdefault("PYVISTA_OFF_SCREEN", "true")
+__import__("os").environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+
+# The release carries the assets next to each notebook (pictures, recorded drags).
+c.GenerateAssignment.create_assignment = True
+c.CourseDirectory.ignore = [".ipynb_checkpoints", "*.pyc", "__pycache__", "feedback"]
+'''
+
+
+def config_text(course_id: str = COURSE_ID) -> str:
+    """The text of the kit's ``nbgrader_config.py``."""
+    return CONFIG_TEMPLATE.format(
+        course_id=course_id,
+        code_stub=CODE_STUB,
+        timeout=CELL_TIMEOUT,
+    )
+
+
+def make_course(dest, course_id: str = COURSE_ID) -> Path:
+    """Write the kit's nbgrader course directory at ``dest`` and return its path.
+
+    Parameters
+    ----------
+    dest : str or Path
+        The course directory; created if missing. Its ``source/<assignment>/`` folders and
+        ``nbgrader_config.py`` are replaced; anything else in it (a gradebook, submissions) is left.
+    course_id : str
+        nbgrader's course id.
+
+    Returns
+    -------
+    Path
+        ``dest``, absolute. Then ``nbgrader generate_assignment clipping`` (run inside it, or with
+        ``--CourseDirectory.root=dest``) makes ``release/clipping/clipping.ipynb``.
+    """
+    root = Path(dest).resolve()
+    source = root / "source"
+    source.mkdir(parents=True, exist_ok=True)
+    ignore = shutil.ignore_patterns(".ipynb_checkpoints", "__pycache__", "*.pyc")
+    for assignment in ASSIGNMENTS:
+        target = source / assignment
+        if target.exists():
+            shutil.rmtree(target)
+        shutil.copytree(ASSIGNMENTS_DIR / assignment, target, ignore=ignore)
+    (root / "nbgrader_config.py").write_text(config_text(course_id), encoding="utf-8")
+    register_assignments(root, course_id)
+    return root
+
+
+def register_assignments(root: Path, course_id: str = COURSE_ID) -> None:
+    """Add the four assignments to ``root/gradebook.db`` (nbgrader 0.9 has no config list for it).
+
+    Registering them up front lets the formgrader and ``nbgrader export`` list every assignment,
+    in the course order, before any of them is released.
+    """
+    from nbgrader.api import Gradebook
+
+    with Gradebook(f"sqlite:///{Path(root) / 'gradebook.db'}", course_id=course_id) as gradebook:
+        for assignment in ASSIGNMENTS:
+            gradebook.update_or_create_assignment(assignment)

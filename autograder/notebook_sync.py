@@ -1,0 +1,311 @@
+"""Keep the assignment notebooks' generated cells in step with ``solutions/`` and the cases.
+
+The reference solutions are the one source of truth for the code of every graded function. Each
+source notebook ``assignments/<assignment>/<assignment>.ipynb`` marks its generated cells with
+nbgrader ids, and this module rewrites exactly those cells:
+
+==========================  ==================================================================
+nbgrader ``grade_id``        source written
+==========================  ==================================================================
+``provided_code``            the helpers the solutions use (``solutions/_checks.py``, the module's
+                             constants and private ``_helpers``), read-only, shipped as is
+``<function>``               the reference function (``inspect.getsource``) with its body inside
+                             ``### BEGIN SOLUTION`` / ``### END SOLUTION``: the release keeps
+                             the signature and docstring, and the stub ``raise NotImplementedError()``
+``test_<function>``          a hidden test scoring the function with :func:`autograder.inprocess.points`;
+                             its points are ``autograder.cases.load(a).FUNCTIONS[function]``
+``<CONCEPT>``                the accepted answer of a concept question (:mod:`autograder.concepts`)
+``test_<CONCEPT>``           a hidden test scoring it with :func:`autograder.concepts.points_for`
+==========================  ==================================================================
+
+Every other cell (the prose, the checks, the pictures) is the notebook's own and is left alone.
+``python -m autograder.notebook_sync`` rewrites the four notebooks; ``--check`` only reports
+whether they are up to date (exit 1 if not).
+"""
+
+from __future__ import annotations
+
+import argparse
+import ast
+import importlib
+import inspect
+import sys
+import textwrap
+from pathlib import Path
+
+import nbformat
+
+from . import ASSIGNMENTS
+from .concepts import CONCEPTS, Concept
+
+REPO = Path(__file__).resolve().parents[1]
+ASSIGNMENTS_DIR = REPO / "assignments"
+PROVIDED_ID = "provided_code"
+BEGIN_SOLUTION, END_SOLUTION = "### BEGIN SOLUTION", "### END SOLUTION"
+BEGIN_HIDDEN, END_HIDDEN = "### BEGIN HIDDEN TESTS", "### END HIDDEN TESTS"
+#: The only notebook metadata a committed notebook has; everything else is an editor's leftover.
+KERNELSPEC = {"display_name": "Python 3 (ipykernel)", "language": "python", "name": "python3"}
+LANGUAGE_INFO = {"name": "python", "pygments_lexer": "ipython3"}
+
+
+def notebook_path(assignment: str) -> Path:
+    """The source notebook of ``assignment``: ``assignments/<assignment>/<assignment>.ipynb``."""
+    return ASSIGNMENTS_DIR / assignment / f"{assignment}.ipynb"
+
+
+def graded_functions(assignment: str) -> dict[str, float]:
+    """Contract function -> points, in the cases' order (``autograder.cases.load(a).FUNCTIONS``)."""
+    from .cases import load
+
+    return dict(load(assignment).FUNCTIONS)
+
+
+def solution_module(assignment: str):
+    """The reference solution module ``solutions.<assignment>``."""
+    return importlib.import_module(f"solutions.{assignment}")
+
+
+# --- cell sources -------------------------------------------------------------------------------
+
+
+def solution_source(func) -> str:
+    """The source of ``func`` with its body (after the docstring) between the solution markers.
+
+    Parameters
+    ----------
+    func : function
+        A top-level function of a solution module.
+
+    Returns
+    -------
+    str
+        ``def ...:``, the docstring, ``### BEGIN SOLUTION``, the body, ``### END SOLUTION``; the
+        markers are indented like the body, as nbgrader's ClearSolutions expects.
+    """
+    source = textwrap.dedent(inspect.getsource(func)).rstrip("\n")
+    lines = source.split("\n")
+    definition = ast.parse(source).body[0]
+    body = definition.body
+    has_docstring = (
+        isinstance(body[0], ast.Expr)
+        and isinstance(body[0].value, ast.Constant)
+        and isinstance(body[0].value.value, str)
+    )
+    if has_docstring and len(body) == 1:
+        raise ValueError(f"{func.__name__} has a docstring and no body")
+    first = body[1] if has_docstring else body[0]
+    indent = lines[first.lineno - 1][: first.col_offset]
+    # The solution starts right after the docstring (or the signature), so comments that open the
+    # body belong to it and leave with it in the release.
+    start = body[0].end_lineno if has_docstring else _signature_end(lines, definition)
+    return "\n".join(
+        lines[:start] + [indent + BEGIN_SOLUTION] + lines[start:] + [indent + END_SOLUTION]
+    )
+
+
+def _signature_end(lines: list[str], definition: ast.FunctionDef) -> int:
+    """The number of lines up to and including the ``def`` line's closing colon."""
+    return definition.body[0].lineno - 1 - sum(
+        1 for line in lines[: definition.body[0].lineno - 1][::-1] if line.strip().startswith("#")
+    )
+
+
+def _is_contract_import(node: ast.stmt) -> bool:
+    return isinstance(node, ast.ImportFrom) and node.level > 0
+
+
+def _is_skipped(node: ast.stmt, graded: set[str]) -> bool:
+    """Module docstring, ``from __future__``, relative imports, ``__all__``, graded functions."""
+    if isinstance(node, ast.Expr) and isinstance(node.value, ast.Constant):
+        return True
+    if isinstance(node, ast.ImportFrom) and (node.module == "__future__" or node.level > 0):
+        return True
+    if isinstance(node, ast.Assign) and any(
+        isinstance(target, ast.Name) and target.id == "__all__" for target in node.targets
+    ):
+        return True
+    return isinstance(node, (ast.FunctionDef, ast.ClassDef)) and node.name in graded
+
+
+def _module_parts(path: Path, graded: set[str]) -> tuple[list[str], list[str]]:
+    """(import lines, other top-level code blocks) of a module, without the skipped parts."""
+    source = path.read_text(encoding="utf-8")
+    lines = source.split("\n")
+    imports, blocks = [], []
+    for node in ast.parse(source).body:
+        if _is_skipped(node, graded):
+            continue
+        start = node.lineno - 1
+        # Keep the ``#:`` comments that document a constant right above it.
+        while start > 0 and lines[start - 1].lstrip().startswith("#"):
+            start -= 1
+        if hasattr(node, "decorator_list") and node.decorator_list:
+            start = min(start, node.decorator_list[0].lineno - 1)
+        text = "\n".join(lines[start : node.end_lineno])
+        (imports if isinstance(node, (ast.Import, ast.ImportFrom)) else blocks).append(text)
+    return imports, blocks
+
+
+def provided_source(assignment: str) -> str:
+    """The read-only cell of helpers: everything the solutions use besides the graded functions.
+
+    It holds the imports, ``solutions/_checks.py`` (argument checks raising ``ValueError`` naming
+    the argument), then the solution module's constants and private helpers, in file order.
+    Relative imports between solution modules are refused: a release notebook cannot reach them.
+    """
+    module = solution_module(assignment)
+    graded = set(graded_functions(assignment))
+    module_path = Path(inspect.getsourcefile(module))
+    tree = ast.parse(module_path.read_text(encoding="utf-8"))
+    for node in tree.body:
+        if _is_contract_import(node) and node.module != "_checks":
+            raise ValueError(
+                f"solutions/{assignment}.py imports from solutions.{node.module}; a release "
+                "notebook cannot import reference code"
+            )
+    check_imports, check_blocks = _module_parts(module_path.parent / "_checks.py", set())
+    imports, blocks = _module_parts(module_path, graded)
+    header = [
+        "# Provided: the argument checks and small helpers that the functions below may use.",
+        "# Run this cell first; there is nothing to change in it.",
+    ]
+    unique_imports = list(dict.fromkeys(check_imports + imports))
+    return "\n".join(header + unique_imports) + "\n\n\n" + "\n\n\n".join(check_blocks + blocks)
+
+
+def hidden_test_source(assignment: str, function: str, points: float) -> str:
+    """A test cell scoring ``function`` for stock nbgrader; its last expression is the credit."""
+    return "\n".join(
+        [
+            f"# Graded: {function}, {points:g} points, on hidden cases as well as the visible ones.",
+            BEGIN_HIDDEN,
+            "from autograder.inprocess import points",
+            f'points("{assignment}", "{function}", {function})',
+            END_HIDDEN,
+        ]
+    )
+
+
+def concept_answer_literal(concept: Concept) -> str:
+    """Python source of the first accepted answer, as a student would write it."""
+    answer = concept.accepted[0]
+    if concept.kind == "axes":
+        return "{" + ", ".join(f'"{axis}"' for axis in sorted(answer)) + "}"
+    if concept.kind == "quaternion":
+        return "[" + ", ".join(f"{float(value)!r}" for value in answer) + "]"
+    return repr(answer)
+
+
+def concept_solution_source(concept: Concept) -> str:
+    """The answer cell of a concept question: the variable, set between the solution markers."""
+    return "\n".join(
+        [
+            f"# Set {concept.name} to your answer.",
+            BEGIN_SOLUTION,
+            f"{concept.name} = {concept_answer_literal(concept)}",
+            END_SOLUTION,
+        ]
+    )
+
+
+def concept_test_source(assignment: str, concept: Concept) -> str:
+    """A test cell scoring a concept answer for stock nbgrader."""
+    return "\n".join(
+        [
+            f"# Graded: {concept.name}, {concept.points:g} points.",
+            BEGIN_HIDDEN,
+            "from autograder.concepts import points_for",
+            f'points_for("{assignment}", "{concept.name}", {concept.name})',
+            END_HIDDEN,
+        ]
+    )
+
+
+def generated_cells(assignment: str) -> dict[str, tuple[str, float | None]]:
+    """grade_id -> (source, points or None) of every generated cell of ``assignment``."""
+    module = solution_module(assignment)
+    cells: dict[str, tuple[str, float | None]] = {PROVIDED_ID: (provided_source(assignment), None)}
+    for function, points in graded_functions(assignment).items():
+        cells[function] = (solution_source(getattr(module, function)), None)
+        cells[f"test_{function}"] = (hidden_test_source(assignment, function, points), points)
+    for concept in CONCEPTS[assignment]:
+        cells[concept.name] = (concept_solution_source(concept), None)
+        cells[f"test_{concept.name}"] = (concept_test_source(assignment, concept), concept.points)
+    return cells
+
+
+# --- notebooks ----------------------------------------------------------------------------------
+
+
+def clean(nb: nbformat.NotebookNode) -> nbformat.NotebookNode:
+    """Strip outputs and execution counts, and all metadata but the kernel's and nbgrader's, in place."""
+    # The same kernelspec and language_info everywhere, so a save from another editor or kernel
+    # version never shows up as a diff.
+    nb.metadata = nbformat.from_dict({"kernelspec": KERNELSPEC, "language_info": LANGUAGE_INFO})
+    for cell in nb.cells:
+        kept = {"nbgrader": cell.metadata["nbgrader"]} if "nbgrader" in cell.metadata else {}
+        cell.metadata = nbformat.from_dict(kept)
+        if cell.cell_type == "code":
+            cell.outputs = []
+            cell.execution_count = None
+        cell.pop("attachments", None)
+    return nb
+
+
+def sync(nb: nbformat.NotebookNode, assignment: str) -> nbformat.NotebookNode:
+    """Rewrite the generated cells of ``nb`` (a notebook of ``assignment``) in place.
+
+    Raises
+    ------
+    ValueError
+        A generated cell is missing from the notebook, or appears twice.
+    """
+    wanted = generated_cells(assignment)
+    seen: set[str] = set()
+    for cell in nb.cells:
+        grade_id = cell.metadata.get("nbgrader", {}).get("grade_id")
+        if grade_id not in wanted:
+            continue
+        if grade_id in seen:
+            raise ValueError(f"{assignment}: the cell {grade_id!r} appears twice")
+        seen.add(grade_id)
+        source, points = wanted[grade_id]
+        cell.source = source
+        if points is not None:
+            cell.metadata["nbgrader"]["points"] = points
+    missing = [grade_id for grade_id in wanted if grade_id not in seen]
+    if missing:
+        raise ValueError(f"{assignment}: the notebook has no cell for {', '.join(missing)}")
+    return clean(nb)
+
+
+def synced_text(assignment: str) -> str:
+    """The text the committed notebook of ``assignment`` should have."""
+    nb = nbformat.read(notebook_path(assignment), as_version=4)
+    return nbformat.writes(sync(nb, assignment)) + "\n"
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(
+        prog="python -m autograder.notebook_sync",
+        description="Rewrite the assignment notebooks' solution, helper and test cells.",
+    )
+    parser.add_argument("assignments", nargs="*", default=list(ASSIGNMENTS))
+    parser.add_argument("--check", action="store_true", help="only report out-of-date notebooks")
+    args = parser.parse_args(argv)
+    stale = []
+    for assignment in args.assignments:
+        path = notebook_path(assignment)
+        text = synced_text(assignment)
+        if path.read_text(encoding="utf-8") != text:
+            stale.append(assignment)
+            if not args.check:
+                path.write_text(text, encoding="utf-8")
+    verb = "out of date" if args.check else "rewritten"
+    for assignment in stale:
+        print(f"{notebook_path(assignment).relative_to(REPO)}: {verb}")
+    return 1 if args.check and stale else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,187 @@
+"""The ``release`` command: nbgrader's release notebooks and the student bundle.
+
+``python -m autograder release --out DIR`` builds the kit's course directory in a temporary
+folder (:func:`autograder.course.make_course`), runs ``nbgrader generate_assignment`` for the four
+assignments, and writes the bundle a student installs with one command, ``pip install DIR``::
+
+    DIR/
+      README.md                       how to start, the walkthrough order
+      pyproject.toml                  the distribution "rotations-course-student"
+      autograder/                     the student-side package: check(), hint(), the widgets
+      clipping/clipping.ipynb  euler/euler.ipynb  arcball/arcball.ipynb  slerp/slerp.ipynb
+                                      the release notebooks and the assets next to them
+
+The release notebooks keep every question with its stub ``raise NotImplementedError()``; the
+reference solutions and the hidden tests are gone (nbgrader's ClearSolutions and
+ClearHiddenTests), and the package holds only the modules of
+:data:`autograder.student_files.STUDENT_SAFE`, with the visible cases only.
+"""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+from . import ASSIGNMENTS
+from .course import make_course
+from .student_files import copy_student_package
+
+DISTRIBUTION = "rotations-course-student"
+VERSION = "0.1.0"
+#: What the bundle needs at run time, with the kit's own lower bounds (see pyproject.toml).
+DEPENDENCIES = (
+    "numpy>=2.4",
+    "matplotlib>=3.11",
+    "ipywidgets>=8.1",
+    "anywidget>=0.11",
+    "pyvista>=0.49",
+    "jupyterlab>=4.6",
+    "ipykernel>=7.4",
+)
+
+PYPROJECT = """\
+[build-system]
+requires = ["setuptools>=68", "wheel"]
+build-backend = "setuptools.build_meta"
+
+[project]
+name = "{name}"
+version = "{version}"
+description = "Student side of the rotations course: the assignments' checks, hints and widgets."
+readme = "README.md"
+requires-python = ">=3.11"
+license = {{ text = "BSD-3-Clause" }}
+dependencies = [
+{dependencies}
+]
+
+[tool.setuptools.packages.find]
+include = ["autograder*"]
+
+[tool.setuptools.package-data]
+"*" = ["*.json", "*.js", "*.css", "*.html", "*.md"]
+"""
+
+README = """\
+# Rotations course: the assignments
+
+Four staged Jupyter assignments on the mathematics of 3D graphics: clipping, Euler angles and the
+camera, quaternions and the arcball, and interpolation with slerp.
+
+## Start
+
+```sh
+python -m venv .venv && . .venv/bin/activate     # any Python 3.11 or newer
+pip install .                                     # in this folder: checks, hints and widgets
+jupyter lab
+```
+
+Then open the notebooks in this order; each builds on the one before:
+
+1. `clipping/clipping.ipynb`: outcodes, Cohen–Sutherland line clipping, Sutherland–Hodgman.
+2. `euler/euler.ipynb`: rotation matrices, Euler angles, a camera to debug, gimbal lock.
+3. `arcball/arcball.ipynb`: axis–angle, quaternions, the arcball you drag with the mouse.
+4. `slerp/slerp.ipynb`: lerp, nlerp and slerp, the shorter way round, more than two keys.
+
+## Working alone
+
+Write each function where the notebook says `raise NotImplementedError()`, then run the cell
+below it: `check(...)` runs the visible cases in your kernel and shows what passed, what was
+expected, the misconception your answers match, and a picture. Passing the visible cases does not
+mean full marks: your instructor grades hidden cases too. Stuck? Open the hints under each
+question one at a time (a nudge, then the formula, then a plan), or call `hint("name")`.
+
+Conventions throughout: angles in radians, column vectors (`R @ v`), right-handed axes, and
+quaternions as `[x, y, z, w]` with the scalar last.
+"""
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("--out", required=True, type=Path, help="folder to write the bundle to")
+    parser.add_argument(
+        "--course",
+        type=Path,
+        default=None,
+        help="also keep the course directory (source/ and release/) here",
+    )
+
+
+def generate_release(course: Path) -> None:
+    """Run ``nbgrader generate_assignment`` for the four assignments in ``course``.
+
+    Raises
+    ------
+    RuntimeError
+        nbgrader failed on an assignment; the message holds its log.
+    """
+    for assignment in ASSIGNMENTS:
+        completed = subprocess.run(
+            [sys.executable, "-m", "nbgrader", "generate_assignment", assignment, "--force"],
+            cwd=course,
+            capture_output=True,
+            text=True,
+        )
+        release = course / "release" / assignment / f"{assignment}.ipynb"
+        if completed.returncode != 0 or not release.is_file():
+            raise RuntimeError(
+                f"nbgrader generate_assignment {assignment} failed:\n"
+                f"{completed.stdout}{completed.stderr}"
+            )
+
+
+def write_bundle(course: Path, out: Path) -> Path:
+    """Copy the release notebooks and assets of ``course`` and the student package into ``out``."""
+    out = Path(out).resolve()
+    out.mkdir(parents=True, exist_ok=True)
+    ignore = shutil.ignore_patterns(".ipynb_checkpoints", "__pycache__", "*.pyc")
+    for assignment in ASSIGNMENTS:
+        target = out / assignment
+        if target.exists():
+            shutil.rmtree(target)
+        shutil.copytree(course / "release" / assignment, target, ignore=ignore)
+    copy_student_package(out)
+    dependencies = "\n".join(f'    "{requirement}",' for requirement in DEPENDENCIES)
+    (out / "pyproject.toml").write_text(
+        PYPROJECT.format(name=DISTRIBUTION, version=VERSION, dependencies=dependencies),
+        encoding="utf-8",
+    )
+    (out / "README.md").write_text(README, encoding="utf-8")
+    return out
+
+
+def release(out: Path, course: Path | None = None) -> Path:
+    """Build the release notebooks with nbgrader and write the student bundle to ``out``.
+
+    Parameters
+    ----------
+    out : Path
+        The bundle's folder; its assignment folders, package, README and pyproject are replaced.
+    course : Path, optional
+        Where to build the course directory; a temporary folder (removed afterwards) by default.
+
+    Returns
+    -------
+    Path
+        ``out``, absolute.
+    """
+    if course is not None:
+        root = make_course(course)
+        generate_release(root)
+        return write_bundle(root, out)
+    with tempfile.TemporaryDirectory(prefix="rotkit-course-") as tmp:
+        root = make_course(Path(tmp) / "course")
+        generate_release(root)
+        return write_bundle(root, out)
+
+
+def run(args) -> int:
+    try:
+        out = release(args.out, args.course)
+    except RuntimeError as error:
+        print(f"python -m autograder release: {error}", file=sys.stderr)
+        return 1
+    print(f"student bundle written to {out} (install it with: pip install {out})")
+    return 0

@@ -1,0 +1,209 @@
+"""The ``autograded/`` notebook: what ``nbgrader generate_feedback`` and formgrader read.
+
+``nbgrader autograde`` writes ``autograded/<student>/<assignment>/<notebook>.ipynb``: the handed-in
+notebook sanitised (outputs cleared, duplicate cell ids dropped, locked and test cells put back as
+the instructor wrote them, from the gradebook's copy of the source) and then executed. The kit
+does not execute the notebook there (student code runs only in its sandbox); it sanitises the
+same way and puts the kit's verdict as the output of each test cell, so the feedback that nbgrader
+renders shows, next to each score from the gradebook, what the kit found: cases passed, the
+diagnosis and the failed visible cases. A notebook that cannot be read is replaced by the release
+notebook, with a note at the top.
+"""
+
+from __future__ import annotations
+
+import copy
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+from ..report import AssignmentResult, FunctionResult
+from .gradebook import function_for_cell
+
+#: Failed visible cases listed per test cell; the rest are counted.
+LISTED_FAILURES = 5
+
+
+@dataclass(frozen=True)
+class SourceCell:
+    """The gradebook's record of one nbgrader cell of the source notebook."""
+
+    name: str
+    cell_type: str
+    locked: bool
+    source: str
+    checksum: str | None
+    grade: bool
+    solution: bool
+    points: float | None
+
+
+def source_cells(gb, notebook: str, assignment: str) -> dict[str, SourceCell]:
+    """The nbgrader cells of one source notebook, as ``nbgrader generate_assignment`` stored them."""
+    nb = gb.find_notebook(notebook, assignment)
+    grades = {c.name: float(c.max_score) for c in nb.grade_cells}
+    solutions = {c.name for c in nb.solution_cells}
+    return {
+        c.name: SourceCell(c.name, c.cell_type, bool(c.locked), c.source or "", c.checksum,
+                           c.name in grades, c.name in solutions, grades.get(c.name))
+        for c in nb.source_cells
+    }
+
+
+def read_notebook(content: bytes | None):
+    """The handed-in notebook, or ``None`` when it cannot be read as one."""
+    import nbformat
+
+    if content is None:
+        return None
+    try:
+        nb = nbformat.reads(content.decode("utf-8"), as_version=4)
+        nbformat.validate(nb)
+    except Exception:  # noqa: BLE001 - any unreadable notebook is replaced, not fatal
+        return None
+    return nb
+
+
+def sanitize(nb, cells: dict[str, SourceCell]) -> tuple[object, frozenset[str]]:
+    """nbgrader's sanitising steps on a handed-in notebook.
+
+    Returns
+    -------
+    (notebook, unchanged)
+        The sanitised copy, and the solution cells the student left as released (their checksum
+        equals the source's).
+    """
+    from nbgrader import utils
+
+    nb = copy.deepcopy(nb)
+    seen: set[str] = set()
+    kept = []
+    unchanged = set()
+    for cell in nb.cells:
+        if cell.cell_type == "code":
+            cell.outputs = []
+            cell.execution_count = None
+        meta = cell.metadata.get("nbgrader")
+        grade_id = meta.get("grade_id") if isinstance(meta, dict) else None
+        if grade_id is None:
+            cell.metadata.pop("nbgrader", None)
+            kept.append(cell)
+            continue
+        if grade_id in seen or grade_id not in cells:
+            # DeduplicateIds keeps the first; OverwriteCells drops ids the gradebook lacks.
+            cell.metadata.pop("nbgrader", None)
+            kept.append(cell)
+            continue
+        seen.add(grade_id)
+        source = cells[grade_id]
+        if cell.cell_type != source.cell_type:
+            cell = _as_type(cell, source.cell_type)
+        meta = cell.metadata.setdefault("nbgrader", {})
+        meta["grade_id"] = grade_id
+        meta["locked"] = source.locked
+        meta["grade"] = source.grade
+        meta["solution"] = source.solution
+        if source.grade:
+            meta["points"] = source.points
+        if source.locked:
+            cell.source = source.source
+        if source.solution and source.checksum == utils.compute_checksum(cell):
+            unchanged.add(grade_id)
+        meta["checksum"] = source.checksum
+        kept.append(cell)
+    nb.cells = kept
+    return nb, frozenset(unchanged)
+
+
+def _as_type(cell, cell_type: str):
+    import nbformat
+
+    maker = nbformat.v4.new_code_cell if cell_type == "code" else nbformat.v4.new_markdown_cell
+    new = maker(source=cell.source)
+    new.metadata = cell.metadata
+    return new
+
+
+def verdict_text(function: FunctionResult) -> str:
+    """What the kit found on one function, as the test cell's output."""
+    passed = sum(case.passed for case in function.cases)
+    lines = [f"Kit grader: {function.score:g} of {function.points:g} points "
+             f"({passed} of {len(function.cases)} cases passed)."]
+    if function.diagnosis:
+        lines.append(f"Diagnosis: {function.diagnosis}. {function.explanation or ''}".rstrip())
+    failed = [case for case in function.cases if not case.passed]
+    shown = [case for case in failed if case.visible][:LISTED_FAILURES]
+    for case in shown:
+        lines.append(f"  ✗ {case.case_id} [{case.status}] {case.message}".rstrip())
+    if len(failed) > len(shown):
+        lines.append(f"  … and {len(failed) - len(shown)} more failed cases "
+                     "(hidden ones are not shown).")
+    return "\n".join(lines) + "\n"
+
+
+def annotate(nb, result: AssignmentResult, notes: list[str]) -> None:
+    """Put the kit's verdict into each test cell's output and the notes at the top."""
+    import nbformat
+
+    by_function = {f.function: f for f in result.functions}
+    for cell in nb.cells:
+        meta = cell.metadata.get("nbgrader", {})
+        if cell.cell_type != "code" or not meta.get("grade"):
+            continue
+        name = function_for_cell(meta.get("grade_id", ""), set(by_function))
+        if name is not None:
+            cell.outputs = [nbformat.v4.new_output("stream", name="stdout",
+                                                   text=verdict_text(by_function[name]))]
+    if notes:
+        text = "**Notes from the kit's grader**\n\n" + "\n".join(f"- {n}" for n in notes)
+        nb.cells.insert(0, nbformat.v4.new_markdown_cell(text))
+
+
+def build(
+    content: bytes | None,
+    release: Path,
+    cells: dict[str, SourceCell],
+    result: AssignmentResult,
+):
+    """The autograded notebook for one submission.
+
+    Parameters
+    ----------
+    content : bytes or None
+        The handed-in notebook's bytes.
+    release : Path
+        The release notebook, used when the handed-in one cannot be read.
+    cells : dict
+        :func:`source_cells` of the notebook.
+    result : AssignmentResult
+
+    Returns
+    -------
+    (notebook, unchanged) : (NotebookNode, frozenset of str)
+    """
+    import nbformat
+
+    notes = list(result.notes)
+    nb = read_notebook(content)
+    if nb is None:
+        nb = nbformat.read(str(release), as_version=4)
+        notes.insert(0, "The handed-in notebook could not be read; this is the released "
+                        "notebook, shown with the scores it earned.")
+    nb, unchanged = sanitize(nb, cells)
+    annotate(nb, result, notes)
+    return nb, unchanged
+
+
+def write(nb, path: Path, timestamp_file: Path | None = None) -> None:
+    """Write the notebook atomically (and nbgrader's ``timestamp.txt`` beside it)."""
+    import nbformat
+
+    path.parent.mkdir(parents=True, exist_ok=True)
+    scratch = path.with_name(f".{path.name}.tmp")
+    nbformat.write(nb, str(scratch))
+    os.replace(scratch, path)
+    if timestamp_file is not None and timestamp_file.is_file():
+        stamp = path.parent / timestamp_file.name
+        scratch = stamp.with_name(f".{stamp.name}.tmp")
+        scratch.write_bytes(timestamp_file.read_bytes())
+        os.replace(scratch, stamp)

@@ -1,0 +1,170 @@
+"""Writing the kit's results into nbgrader's own gradebook, one transaction per submission.
+
+``nbgrader autograde`` fills the gradebook in three steps (``Autograde.init_assignment`` creates
+the student and the submission with its timestamp, and ``SaveAutoGrades`` sets each grade cell's
+``auto_score`` and each solution cell's ``auto_comment``), committing after every cell. Here the
+same rows are made with nbgrader's own ORM classes and committed once, so a run killed at any
+moment leaves each submission either as it was or completely written. Rows follow nbgrader's
+rules: a manual score a grader gave is never overwritten (the cell is flagged for review
+instead), a cell without an automatic score needs a manual grade, and a missing notebook scores 0.
+
+Which kit result fills which cell: the grade cell ``test_<function>`` takes the score of
+``<function>``, a concept question's cell the score of its variable, scaled to the cell's points
+(they are equal in the kit's course, where the points come from the cases).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from datetime import datetime
+
+from ..report import AssignmentResult
+
+#: The auto comment nbgrader puts on a solution cell the student left as released.
+NO_RESPONSE = "No response."
+
+
+@dataclass(frozen=True)
+class Written:
+    """What went into the gradebook for one submission (for the reports and the tests)."""
+
+    student: str
+    assignment: str
+    scores: dict  # grade cell name -> auto score (None where a person must grade)
+
+
+def function_for_cell(cell_name: str, functions: set[str]) -> str | None:
+    """The graded function (or concept variable) whose score a grade cell takes, if any.
+
+    >>> function_for_cell("test_clip_line", {"clip_line", "outcode"})
+    'clip_line'
+    >>> function_for_cell("test_GIMBAL_LOCK_AXES", {"GIMBAL_LOCK_AXES"})
+    'GIMBAL_LOCK_AXES'
+    >>> function_for_cell("written_answer", {"clip_line"}) is None
+    True
+    """
+    candidates = [cell_name]
+    for prefix in ("test_", "concept_"):
+        if cell_name.startswith(prefix):
+            candidates.append(cell_name[len(prefix):])
+    by_lower = {name.lower(): name for name in functions}
+    for candidate in candidates:
+        if candidate in functions:
+            return candidate
+        if candidate.lower() in by_lower:
+            return by_lower[candidate.lower()]
+    return None
+
+
+def open_gradebook(db_url: str, course_id: str):
+    """nbgrader's :class:`~nbgrader.api.Gradebook` on the course's database."""
+    from nbgrader.api import Gradebook
+
+    return Gradebook(db_url, course_id)
+
+
+def _submission_rows(gb, assignment: str, student: str):
+    """The student's submission of ``assignment``, made (uncommitted) as ``add_submission``
+    makes it when missing: a grade per grade cell, a comment per solution cell."""
+    from nbgrader.api import (Comment, Grade, MissingEntry, Student, SubmittedAssignment,
+                              SubmittedNotebook)
+
+    try:
+        student_row = gb.find_student(student)
+    except MissingEntry:
+        student_row = Student(id=student)
+        gb.db.add(student_row)
+    try:
+        return gb.find_submission(assignment, student)
+    except MissingEntry:
+        pass
+    submission = SubmittedAssignment(assignment=gb.find_assignment(assignment), student=student_row)
+    for notebook in submission.assignment.notebooks:
+        submitted = SubmittedNotebook(notebook=notebook, assignment=submission)
+        for cell in notebook.grade_cells:
+            Grade(cell_id=cell.id, notebook=submitted)
+        for cell in notebook.solution_cells:
+            Comment(cell_id=cell.id, notebook=submitted)
+        for cell in notebook.task_cells:
+            Comment(cell_id=cell.id, notebook=submitted)
+            Grade(cell_id=cell.id, notebook=submitted)
+    gb.db.add(submission)
+    return submission
+
+
+def write_result(
+    gb,
+    student: str,
+    assignment: str,
+    result: AssignmentResult | None,
+    timestamp: datetime | None,
+    unchanged_cells: frozenset[str] = frozenset(),
+) -> Written:
+    """Record one graded submission in the gradebook, in one transaction.
+
+    Parameters
+    ----------
+    gb : nbgrader.api.Gradebook
+    student, assignment : str
+    result : AssignmentResult or None
+        The kit's result; ``None`` when no notebook was handed in (every cell scores 0, as
+        ``nbgrader autograde`` does for a missing notebook).
+    timestamp : datetime or None
+        The hand-in time (naive UTC); the gradebook derives lateness from it and the due date.
+    unchanged_cells : frozenset of str
+        Solution cells the student left exactly as released (they get "No response.").
+
+    Returns
+    -------
+    Written
+    """
+    try:
+        submission = _submission_rows(gb, assignment, student)
+        submission.timestamp = timestamp
+        scores = {}
+        by_function = {f.function: f for f in result.functions} if result is not None else {}
+        for notebook in submission.notebooks:
+            graded_here = notebook.name == assignment
+            for grade in notebook.grades:
+                if result is None:
+                    auto = 0.0
+                elif not graded_here:
+                    auto = None
+                else:
+                    function = function_for_cell(grade.name, set(by_function))
+                    auto = None if function is None else _scaled(by_function[function], grade)
+                grade.auto_score = auto
+                grade.needs_manual_grade = grade.manual_score is not None or auto is None
+                scores[grade.name] = auto
+            for comment in notebook.comments:
+                left_blank = result is None or comment.name in unchanged_cells
+                comment.auto_comment = NO_RESPONSE if graded_here and left_blank else None
+        gb.db.commit()
+    except BaseException:
+        gb.db.rollback()
+        raise
+    return Written(student, assignment, scores)
+
+
+def _scaled(function_result, grade) -> float:
+    """The function's score in the cell's points (equal in the kit's own course)."""
+    cell_points = float(grade.max_score)
+    if function_result.points <= 0:
+        return 0.0
+    return round(cell_points * function_result.score / function_result.points, 10)
+
+
+def read_scores(db_url: str, course_id: str) -> dict[tuple[str, str], dict[str, float | None]]:
+    """Every (student, assignment) -> grade cell -> score (manual over automatic), as nbgrader
+    reports them; for the tests and the benchmark's comparison."""
+    from nbgrader.api import Gradebook
+
+    out: dict = {}
+    with Gradebook(db_url, course_id) as gb:
+        for assignment in gb.assignments:
+            for submission in assignment.submissions:
+                cells = out.setdefault((submission.student.id, assignment.name), {})
+                for notebook in submission.notebooks:
+                    for grade in notebook.grades:
+                        cells[grade.name] = grade.score
+    return out

@@ -1,0 +1,193 @@
+"""The class's reports: CSVs, Gradescope-style results, feedback pages and the summary table.
+
+Everything here reads finished results; nothing grades. The summary is what an instructor takes
+into the next lecture: per assignment the mean score of each function and how many got it fully
+right, and across the class the misconceptions seen most often.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+from collections import Counter
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ..report import AssignmentResult
+from .discover import Submission, course_order
+
+#: What became of one (student, assignment): graded; ``no-notebook`` (a folder without the
+#: notebook, scored 0 as nbgrader does); ``missing`` (nothing handed in, no gradebook row);
+#: ``failed`` (the grader itself failed; nothing written, retried on the next run).
+STATUSES = ("graded", "no-notebook", "missing", "failed")
+
+
+@dataclass
+class Row:
+    """One (student, assignment) of the class report."""
+
+    submission: Submission
+    status: str
+    result: AssignmentResult | None = None
+    notes: list[str] = field(default_factory=list)
+
+    @property
+    def score(self) -> float:
+        return self.result.score if self.result is not None else 0.0
+
+    @property
+    def max_score(self) -> float | None:
+        return self.result.max_score if self.result is not None else None
+
+
+def _atomic_text(path: Path, text: str) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    scratch = path.with_name(f".{path.name}.tmp")
+    scratch.write_text(text, encoding="utf-8")
+    os.replace(scratch, path)
+
+
+def grades_csv(rows: list[Row]) -> str:
+    """One line per (student, assignment): score, lateness, status and notes."""
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\n")
+    writer.writerow(["student", "assignment", "status", "score", "max_score", "timestamp",
+                     "late", "seconds_late", "confinement", "notes"])
+    for row in rows:
+        sub = row.submission
+        writer.writerow([
+            sub.student, sub.assignment, row.status, f"{row.score:g}",
+            "" if row.max_score is None else f"{row.max_score:g}",
+            sub.timestamp.isoformat(sep=" ") if sub.timestamp else "",
+            "yes" if sub.late else "no", f"{sub.seconds_late:g}",
+            row.result.confinement if row.result is not None else "",
+            " | ".join(row.notes + (row.result.notes if row.result is not None else [])),
+        ])
+    return out.getvalue()
+
+
+def functions_csv(rows: list[Row]) -> str:
+    """One line per (student, assignment, function): score, points and diagnosis."""
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\n")
+    writer.writerow(["student", "assignment", "function", "score", "points", "diagnosis"])
+    for row in rows:
+        if row.result is None:
+            continue
+        for function in row.result.functions:
+            writer.writerow([row.submission.student, row.submission.assignment,
+                             function.function, f"{function.score:g}", f"{function.points:g}",
+                             function.diagnosis or ""])
+    return out.getvalue()
+
+
+def gradescope_results(rows: list[Row]) -> dict[tuple[str, str], dict]:
+    """Gradescope's ``results.json`` per graded submission, as ``grade --results`` writes it."""
+    from ..grade import to_gradescope
+
+    return {(row.submission.student, row.submission.assignment): to_gradescope(row.result)
+            for row in rows if row.result is not None}
+
+
+def summary_table(rows: list[Row], top: int = 8) -> str:
+    """The class summary as plain text: per assignment the mean of each function, and the most
+    common diagnoses."""
+    lines: list[str] = []
+    assignments = sorted({row.submission.assignment for row in rows}, key=course_order)
+    for assignment in assignments:
+        mine = [row for row in rows if row.submission.assignment == assignment]
+        graded = [row for row in mine if row.result is not None]
+        counts = Counter(row.status for row in mine)
+        late = sum(row.submission.late for row in mine if row.status != "missing")
+        head = f"{assignment}: {len(graded)} graded"
+        for status in ("no-notebook", "missing", "failed"):
+            if counts[status]:
+                head += f", {counts[status]} {status}"
+        if late:
+            head += f", {late} late"
+        if graded:
+            mean = sum(r.score for r in graded) / len(graded)
+            head += f"; mean {mean:.2f} of {graded[0].max_score:g}"
+        lines.append(head)
+        if not graded:
+            lines.append("")
+            continue
+        table = [("function", "mean", "points", "full credit", "most common diagnosis")]
+        for function in [f.function for f in graded[0].result.functions]:
+            results = [f for r in graded for f in r.result.functions if f.function == function]
+            if not results:
+                continue
+            diagnoses = Counter(f.diagnosis for f in results if f.diagnosis)
+            common = ", ".join(f"{d} ({n})" for d, n in diagnoses.most_common(2))
+            table.append((
+                function,
+                f"{sum(f.score for f in results) / len(results):.2f}",
+                f"{results[0].points:g}",
+                f"{sum(f.full_credit for f in results)}/{len(results)}",
+                common or "-",
+            ))
+        lines.extend(_aligned(table, numeric={1, 2, 3}))
+        lines.append("")
+    diagnoses = Counter(
+        (f.diagnosis, row.submission.assignment, f.function)
+        for row in rows if row.result is not None
+        for f in row.result.functions if f.diagnosis)
+    if diagnoses:
+        lines.append("Most common diagnoses (students):")
+        table = [("diagnosis", "assignment", "function", "students")]
+        for (diagnosis, assignment, function), n in diagnoses.most_common(top):
+            table.append((diagnosis, assignment, function, str(n)))
+        lines.extend(_aligned(table, numeric={3}))
+    return "\n".join(lines).rstrip() + "\n"
+
+
+def _aligned(table: list[tuple], numeric: set[int]) -> list[str]:
+    widths = [max(len(str(line[i])) for line in table) for i in range(len(table[0]))]
+    out = []
+    for n, line in enumerate(table):
+        cells = [str(v).rjust(w) if i in numeric and n else str(v).ljust(w)
+                 for i, (v, w) in enumerate(zip(line, widths))]
+        out.append("  " + "  ".join(cells).rstrip())
+        if n == 0:
+            out.append("  " + "  ".join("-" * w for w in widths))
+    return out
+
+
+def write_class_reports(rows: list[Row], reports: Path) -> dict[str, Path]:
+    """Write the CSVs, the Gradescope-style results and the summary; returns what went where."""
+    paths = {
+        "grades": reports / "grades.csv",
+        "functions": reports / "functions.csv",
+        "gradescope": reports / "gradescope",
+        "summary": reports / "summary.txt",
+    }
+    _atomic_text(paths["grades"], grades_csv(rows))
+    _atomic_text(paths["functions"], functions_csv(rows))
+    combined = []
+    for (student, assignment), results in gradescope_results(rows).items():
+        _atomic_text(paths["gradescope"] / assignment / f"{student}.json",
+                     json.dumps(results, indent=1, sort_keys=True))
+        combined.append({"student": student, "assignment": assignment, "results": results})
+    _atomic_text(paths["gradescope"] / "class.json", json.dumps(combined, indent=1, sort_keys=True))
+    _atomic_text(paths["summary"], summary_table(rows))
+    return paths
+
+
+def write_feedback_page(result: AssignmentResult, directory: Path,
+                        figures: dict[str, bytes]) -> Path:
+    """One student's feedback page with its pictures saved beside it; returns the page's path."""
+    from ..feedback_html import write_page
+
+    directory.mkdir(parents=True, exist_ok=True)
+    images = {}
+    for function, png in figures.items():
+        image = directory / f"{function}.png"
+        scratch = image.with_name(f".{image.name}.tmp")
+        scratch.write_bytes(png)
+        os.replace(scratch, image)
+        images[function] = image
+    page = directory / "index.html"
+    write_page(result, page, images)
+    return page

@@ -1,0 +1,110 @@
+"""Running grading tasks: a local process pool by default, a Dask cluster on request.
+
+Both runners take the tasks lazily and keep only a few in flight per worker, so a class of
+thousands never sits in memory at once, and both yield outcomes in the order they finish. A
+worker that dies takes only the tasks it held: they come back as failures, and the rest of the
+batch goes on.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+from collections.abc import Iterable, Iterator
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
+
+from .task import GradeTask, TaskOutcome, outcome_from_plain, run_task, run_task_plain, warm_up
+
+#: Tasks kept queued per worker, so a worker never waits for the parent to hand it the next one.
+IN_FLIGHT_PER_WORKER = 2
+
+
+def default_workers() -> int:
+    """The cores this process may use."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:
+        return max(1, os.cpu_count() or 1)
+
+
+def _failed(task: GradeTask, why: str) -> TaskOutcome:
+    return TaskOutcome(task.student, task.assignment, None, {}, why, 0.0)
+
+
+def run_local(tasks: Iterable[GradeTask], workers: int) -> Iterator[TaskOutcome]:
+    """Run ``tasks`` on ``workers`` local processes; yields each outcome as it finishes.
+
+    With one worker the tasks run in this process, one after another (each student's code still
+    runs confined in its own child).
+    """
+    if workers <= 1:
+        warm_up()
+        for task in tasks:
+            yield run_task(task)
+        return
+    pending = iter(tasks)
+    context = multiprocessing.get_context("fork" if os.name == "posix" else "spawn")
+    executor = ProcessPoolExecutor(workers, mp_context=context, initializer=warm_up)
+    try:
+        running = {}
+        while True:
+            while len(running) < workers * IN_FLIGHT_PER_WORKER:
+                task = next(pending, None)
+                if task is None:
+                    break
+                running[executor.submit(run_task, task)] = task
+            if not running:
+                return
+            done, _ = wait(running, return_when=FIRST_COMPLETED)
+            broken = False
+            for future in done:
+                task = running.pop(future)
+                try:
+                    yield future.result()
+                except BrokenProcessPool:
+                    broken = True
+                    yield _failed(task, "the grading worker process died")
+            if broken:
+                # Every task the dead pool still held is lost with it: report them, start afresh.
+                for task in running.values():
+                    yield _failed(task, "the grading worker process died")
+                running.clear()
+                executor.shutdown(wait=False, cancel_futures=True)
+                executor = ProcessPoolExecutor(workers, mp_context=context, initializer=warm_up)
+    finally:
+        executor.shutdown(wait=True, cancel_futures=True)
+
+
+def run_dask(tasks: Iterable[GradeTask], address: str) -> Iterator[TaskOutcome]:
+    """Run ``tasks`` on the Dask cluster whose scheduler is at ``address``.
+
+    Each worker grades with its own confinement and returns plain data (a dict of strings,
+    bytes and numbers); the outcome is rebuilt here.
+    """
+    from distributed import Client, as_completed
+
+    with Client(address, timeout="30s") as client:
+        client.run(warm_up)
+        slots = max(1, sum(client.nthreads().values())) * IN_FLIGHT_PER_WORKER
+        pending = iter(tasks)
+        held: dict = {}
+        queue = as_completed()
+        for task in pending:
+            future = client.submit(run_task_plain, task, pure=False)
+            held[future.key] = task
+            queue.add(future)
+            if len(held) >= slots:
+                break
+        for future in queue:
+            task = held.pop(future.key)
+            try:
+                yield outcome_from_plain(future.result())
+            except Exception as error:  # noqa: BLE001 - a lost worker costs its task only
+                yield _failed(task, f"the Dask task failed: {error!r}")
+            future.release()
+            task = next(pending, None)
+            if task is not None:
+                nxt = client.submit(run_task_plain, task, pure=False)
+                held[nxt.key] = task
+                queue.add(nxt)

@@ -1,0 +1,1079 @@
+"""The comparison picture of one function's cases: what was expected against what came back.
+
+One figure per graded function, drawn from the plain records of :mod:`autograder.report`. The
+failed cases come first (with one passed case for context where there is room), each in its own
+panel titled with the case's label; the expected value is drawn in blue with solid lines, the
+returned one in orange with dashed lines, and the inputs in grey dotted lines. Cases that expect a
+``ValueError`` are listed as text, not drawn.
+
+A submission can return anything (``None``, a string, the wrong shape, NaN, a number too large to
+draw), so every value is decoded defensively and every panel draws what it can and writes the rest
+into its axes: a picture never fails because the answer was wrong.
+
+Figures are built on :class:`matplotlib.figure.Figure` with the Agg canvas, never through pyplot,
+so nothing global is touched and figures can be made in parallel. They are kept small and cheap
+(no tick labels, fixed layout, one legend) because the class grader draws one per function for
+every submission. Three-dimensional scenes are drawn as a fixed orthographic projection on flat
+axes, which is several times faster than ``mplot3d`` and looks the same from one fixed view.
+
+This module ships to students: it imports only NumPy, matplotlib and :mod:`autograder.report`.
+
+Example
+-------
+>>> from autograder.plots import save_figures
+>>> paths = save_figures(result, "feedback/")        # doctest: +SKIP
+>>> paths["clip_line"]                              # doctest: +SKIP
+PosixPath('feedback/clipping-clip_line.png')
+"""
+
+from __future__ import annotations
+
+import io
+import os
+import re
+import textwrap
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+from matplotlib.patches import Circle, Rectangle
+
+from .report import AssignmentResult, CaseResult, FunctionResult
+
+__all__ = ["figure_for", "save_figures", "png_bytes"]
+
+EXPECTED = {"color": "#1f6fb4", "linestyle": "-", "linewidth": 2.2}
+RETURNED = {"color": "#e8711a", "linestyle": "--", "linewidth": 1.6}
+INPUT = {"color": "#8c8c8c", "linestyle": ":", "linewidth": 1.2}
+FAINT = {"color": "#d9d9d9", "linestyle": "-", "linewidth": 0.7}
+
+#: At most this many panels per figure, so that a figure stays small and fast.
+MAX_PANELS = 3
+PANEL_WIDTH_IN = 2.2
+FIGURE_HEIGHT_IN = 2.6
+DPI = 80
+
+#: Returned coordinates farther than this many scene sizes from the scene are drawn clipped.
+_FAR = 3.0
+_FONT = 6.5
+
+
+# --------------------------------------------------------------------------------------------
+# Decoding values that may be anything
+# --------------------------------------------------------------------------------------------
+
+
+class _Undrawable(Exception):
+    """A value that cannot be drawn; the message says why, in a few words."""
+
+
+def _describe(value: Any) -> str:
+    """A few words about a value that is not what a picture needs."""
+    if value is None:
+        return "None"
+    if isinstance(value, (str, bytes)):
+        text = value if isinstance(value, str) else value.decode("utf-8", "replace")
+        return "a string " + repr(text[:24] + ("…" if len(text) > 24 else ""))
+    return f"a {type(value).__name__}"
+
+
+def _array(value: Any, shape: tuple[int, ...] | None = None, name: str = "value") -> np.ndarray:
+    """``value`` as a float array of ``shape``, with NaN where it was not finite.
+
+    ``shape`` may use ``-1`` for "any length". Raises :class:`_Undrawable` with a short reason.
+    """
+    if value is None or isinstance(value, (str, bytes, dict)):
+        raise _Undrawable(f"{name} is {_describe(value)}")
+    try:
+        raw = np.asarray(value)
+        if raw.dtype.kind == "c":
+            raise _Undrawable(f"{name} is complex")
+        array = raw.astype(float)
+    except _Undrawable:
+        raise
+    except Exception:
+        raise _Undrawable(f"{name} is not numbers ({_describe(value)})") from None
+    if shape is not None:
+        fits = array.ndim == len(shape) and all(
+            want in (-1, got) for want, got in zip(shape, array.shape)
+        )
+        if not fits:
+            wanted = "(" + ", ".join("k" if s == -1 else str(s) for s in shape) + ")"
+            raise _Undrawable(f"{name} has shape {array.shape}, not {wanted}")
+    array = array.copy()
+    array[~np.isfinite(array)] = np.nan
+    return array
+
+
+def _scalar(value: Any, name: str = "value") -> float:
+    if isinstance(value, (bool, np.bool_)):
+        return float(value)
+    return float(_array(value, (), name))
+
+
+def _has_nan(array: np.ndarray) -> bool:
+    return bool(np.isnan(array).any())
+
+
+def _quat_matrix(q: np.ndarray) -> np.ndarray:
+    """The matrix of a scalar-last quaternion, scaled by ``|q|²`` when q is not unit.
+
+    The homogeneous form is used on purpose: a quaternion that is not normalised then draws as a
+    triad of the wrong length instead of being silently corrected.
+    """
+    x, y, z, w = q
+    return np.array(
+        [
+            [w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z],
+        ]
+    )
+
+
+def _axis_matrix(axis: str, angle: float) -> np.ndarray:
+    c, s = np.cos(angle), np.sin(angle)
+    if axis == "x":
+        return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
+    if axis == "y":
+        return np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+
+
+def _euler_matrix(angles: np.ndarray, order: Any) -> np.ndarray:
+    """Extrinsic Tait–Bryan angles to a matrix: ``angles[i]`` about world axis ``order[i]``."""
+    if not isinstance(order, str) or sorted(order) != ["x", "y", "z"]:
+        raise _Undrawable(f"order {order!r} is not an axis order")
+    matrix = np.eye(3)
+    for axis, angle in zip(order, angles):
+        matrix = _axis_matrix(axis, angle) @ matrix
+    return matrix
+
+
+def _unit(vector: np.ndarray) -> np.ndarray:
+    norm = np.linalg.norm(vector)
+    if not np.isfinite(norm) or norm < 1e-12:
+        raise _Undrawable("a zero vector")
+    return vector / norm
+
+
+# --------------------------------------------------------------------------------------------
+# Drawing primitives
+# --------------------------------------------------------------------------------------------
+
+
+def _view_basis(azimuth_deg: float = 35.0, elevation_deg: float = 22.0) -> np.ndarray:
+    """Rows: the screen's right and up directions in world coordinates (y up in the world)."""
+    az, el = np.radians(azimuth_deg), np.radians(elevation_deg)
+    toward_viewer = np.array([np.sin(az) * np.cos(el), np.sin(el), np.cos(az) * np.cos(el)])
+    right = np.cross([0.0, 1.0, 0.0], toward_viewer)
+    right /= np.linalg.norm(right)
+    up = np.cross(toward_viewer, right)
+    return np.array([right, up])
+
+
+_VIEW = _view_basis()
+_CIRCLE = np.linspace(0.0, 2.0 * np.pi, 61)
+
+
+def _project(points: np.ndarray) -> np.ndarray:
+    """(..., 3) world points to (..., 2) screen points of the fixed view."""
+    return points @ _VIEW.T
+
+
+def _note(ax, lines: list[str], color: str = "#444444", top: bool = False) -> None:
+    """Write short lines into the axes, wrapped to the panel's width."""
+    wrapped = []
+    for line in lines:
+        wrapped.extend(textwrap.wrap(line, 40) or [""])
+    if not wrapped:
+        return
+    y, va = (0.98, "top") if top else (0.02, "bottom")
+    ax.text(0.02, y, "\n".join(wrapped[:8]), transform=ax.transAxes, fontsize=_FONT - 0.5,
+            color=color, va=va, ha="left", zorder=10)
+
+
+def _arrow(ax, start, end, style: dict, head: float = 8.0) -> None:
+    ax.annotate(
+        "", xy=tuple(end), xytext=tuple(start),
+        arrowprops={"arrowstyle": "-|>", "color": style["color"], "lw": style["linewidth"],
+                    "ls": style["linestyle"], "shrinkA": 0, "shrinkB": 0,
+                    "mutation_scale": head},
+        zorder=4,
+    )
+
+
+def _clip_to(points: np.ndarray, low: np.ndarray, high: np.ndarray) -> tuple[np.ndarray, bool]:
+    """Clamp points into a box far around the scene; say whether any had to move."""
+    clamped = np.clip(points, low, high)
+    moved = bool(np.any(np.abs(clamped - points) > 0, where=~np.isnan(points)))
+    return clamped, moved
+
+
+def _scene_3d(ax, radius: float = 1.0, sphere: bool = True) -> None:
+    """Faint world axes (labelled) and the silhouette of a sphere of ``radius``."""
+    for k, label in enumerate("XYZ"):
+        tip = np.zeros(3)
+        tip[k] = 1.25 * radius
+        x, y = _project(np.array([-tip, tip])).T
+        ax.plot(x, y, **FAINT, zorder=0)
+        ax.text(x[1], y[1], label, fontsize=_FONT - 1, color="#b0b0b0", zorder=0)
+    if sphere:
+        ax.plot(radius * np.cos(_CIRCLE), radius * np.sin(_CIRCLE), **FAINT, zorder=0)
+    lim = 1.45 * radius
+    ax.set_xlim(-lim, lim)
+    ax.set_ylim(-lim, lim)
+
+
+def _vector_3d(ax, vector: np.ndarray, style: dict, label: str | None = None,
+               origin: np.ndarray | None = None, limit: float = 1.4) -> bool:
+    """An arrow from ``origin`` along ``vector`` in the fixed view; False if it had to be cut."""
+    origin = np.zeros(3) if origin is None else origin
+    if _has_nan(vector):
+        return True
+    length = float(np.linalg.norm(vector))
+    shown = vector if length <= limit else vector * (limit / length)
+    start, end = _project(np.array([origin, origin + shown]))
+    _arrow(ax, start, end, style, head=7.0)
+    if label:
+        ax.text(*(end + 0.06 * (end - start)), label, fontsize=_FONT, color=style["color"],
+                ha="center", va="center")
+    return length <= limit
+
+
+def _triad(ax, matrix: np.ndarray, style: dict, labels: str = "xyz") -> list[str]:
+    """The columns of ``matrix`` as three arrows; returns notes on what could not be shown."""
+    notes = []
+    for k in range(3):
+        column = matrix[:, k]
+        if _has_nan(column):
+            notes.append(f"column {k} has NaN")
+            continue
+        if not _vector_3d(ax, column, style, labels[k]):
+            notes.append(f"column {k} is longer than shown")
+    return notes
+
+
+def _window_box(window: Any) -> np.ndarray:
+    box = _array(window, (4,), "window")
+    xmin, ymin, xmax, ymax = box
+    if not (xmin < xmax and ymin < ymax):
+        raise _Undrawable("the window is empty")
+    return box
+
+
+def _frame_2d(ax, box: np.ndarray, extra: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """Limits around the window and the given points; returns the clamp box for far points."""
+    xmin, ymin, xmax, ymax = box
+    points = [np.array([[xmin, ymin], [xmax, ymax]])]
+    points += [p.reshape(-1, 2) for p in extra if p.size]
+    stacked = np.vstack(points)
+    stacked = stacked[~np.isnan(stacked).any(axis=1)]
+    low, high = stacked.min(axis=0), stacked.max(axis=0)
+    pad = 0.12 * max(float((high - low).max()), 1e-9)
+    ax.set_xlim(low[0] - pad, high[0] + pad)
+    ax.set_ylim(low[1] - pad, high[1] + pad)
+    ax.add_patch(Rectangle((xmin, ymin), xmax - xmin, ymax - ymin, fill=True,
+                           facecolor="#f4f4f4", edgecolor="#333333", linewidth=1.0, zorder=0))
+    span = float(max(high[0] - low[0], high[1] - low[1], 1e-9))
+    return low - _FAR * span, high + _FAR * span
+
+
+# --------------------------------------------------------------------------------------------
+# One panel per case, by function kind
+# --------------------------------------------------------------------------------------------
+
+
+def _returned(case: CaseResult, decode: Callable[[Any], Any]) -> tuple[Any, str | None]:
+    """Decode the returned value, or say in a few words why there is nothing to draw."""
+    if case.status in ("error", "timeout", "crash", "missing") and case.returned is None:
+        reason = {"error": "it raised", "timeout": "it timed out", "crash": "it crashed",
+                  "missing": "the function is missing"}[case.status]
+        return None, f"returned nothing: {reason}"
+    try:
+        return decode(case.returned), None
+    except _Undrawable as problem:
+        return None, f"returned {str(problem).removeprefix('value ')}"
+
+
+def _draw_outcode(ax, case: CaseResult) -> list[str]:
+    point = _array(case.inputs.get("point"), (2,), "point")
+    box = _window_box(case.inputs.get("window"))
+    clamp_low, clamp_high = _frame_2d(ax, box, [point])
+    xmin, ymin, xmax, ymax = box
+    x_low, x_high = ax.get_xlim()
+    y_low, y_high = ax.get_ylim()
+    for x in (xmin, xmax):
+        ax.plot([x, x], [y_low, y_high], **INPUT, zorder=1)
+    for y in (ymin, ymax):
+        ax.plot([x_low, x_high], [y, y], **INPUT, zorder=1)
+
+    def region(code: int):
+        if code & 12 == 12 or code & 3 == 3:
+            return None
+        xs = (x_low, xmin) if code & 1 else (xmax, x_high) if code & 2 else (xmin, xmax)
+        ys = (y_high, ymax) if code & 8 else (y_low, ymin) if code & 4 else (ymin, ymax)
+        return xs, ys
+
+    def decode(value):
+        if isinstance(value, (bool, np.bool_)):
+            raise _Undrawable(f"a bool {value}")
+        number = _scalar(value)
+        if not float(number).is_integer() or not 0 <= number <= 15:
+            raise _Undrawable(f"{value!r}, not a 4-bit code")
+        return int(number)
+
+    expected = decode(case.expected)
+    returned, problem = _returned(case, decode)
+    notes = [f"expected {expected:04b}"]
+    shapes = [(expected, EXPECTED, None)]
+    if returned is not None:
+        shapes.append((returned, RETURNED, "////"))
+        notes.append(f"returned {returned:04b}")
+    for code, style, hatch in shapes:
+        area = region(code)
+        if area is None:
+            notes.append(f"{code:04b} has opposite bits set: no region")
+            continue
+        (x0, x1), (y0, y1) = area
+        ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, facecolor=style["color"],
+                               alpha=0.22, hatch=hatch, edgecolor=style["color"],
+                               linewidth=0, zorder=1))
+    if not _has_nan(point):
+        ax.plot(*np.clip(point, clamp_low, clamp_high), "o", color="black", markersize=4,
+                zorder=5)
+    if problem:
+        notes.append(problem)
+    return notes
+
+
+def _segment(value: Any) -> np.ndarray | None:
+    """A clip_line answer: ``None`` for nothing visible, else the (2, 2) visible part."""
+    if value is None:
+        return None
+    if isinstance(value, (str, bytes)):
+        raise _Undrawable(f"is {_describe(value)}")
+    return _array(value, (2, 2), "value")
+
+
+def _draw_clip_line(ax, case: CaseResult) -> list[str]:
+    p0 = _array(case.inputs.get("p0"), (2,), "p0")
+    p1 = _array(case.inputs.get("p1"), (2,), "p1")
+    box = _window_box(case.inputs.get("window"))
+    expected = _segment(case.expected)
+    returned, problem = _returned(case, _segment)
+    shown = [p0, p1] + ([expected] if expected is not None else [])
+    low, high = _frame_2d(ax, box, shown)
+    notes = []
+    if not (_has_nan(p0) or _has_nan(p1)):
+        _arrow(ax, p0, p1, INPUT)
+        ax.text(*p0, " p0", fontsize=_FONT, color=INPUT["color"], ha="left", va="bottom")
+    for segment, style, what in ((expected, EXPECTED, "expected"), (returned, RETURNED, "returned")):
+        if segment is None:
+            if what == "expected" or problem is None:
+                notes.append(f"{what}: nothing visible (None)")
+            continue
+        if _has_nan(segment):
+            notes.append(f"{what} has NaN")
+            continue
+        segment, moved = _clip_to(segment, low, high)
+        if moved:
+            notes.append(f"{what} reaches off the chart")
+        if np.allclose(segment[0], segment[1]):
+            ax.plot(*segment[0], "o", color=style["color"], markersize=6 if what == "expected" else 4,
+                    zorder=4)
+        else:
+            _arrow(ax, segment[0], segment[1], style, head=10.0)
+    if problem:
+        notes.append(problem)
+    return notes
+
+
+def _polygon(value: Any) -> np.ndarray:
+    """A clip_polygon answer as (k, 2) vertices; ``[]`` gives (0, 2)."""
+    if isinstance(value, (list, tuple, np.ndarray)) and len(value) == 0:
+        return np.zeros((0, 2))
+    return _array(value, (-1, 2), "value")
+
+
+def _draw_polygon(ax, vertices: np.ndarray, style: dict, fill: bool, hatch: str | None,
+                  number: bool) -> None:
+    finite = vertices[~np.isnan(vertices).any(axis=1)]
+    if len(finite) == 0:
+        return
+    closed = np.vstack([finite, finite[:1]])
+    if fill and len(finite) >= 3:
+        ax.fill(finite[:, 0], finite[:, 1], facecolor=style["color"], alpha=0.2, hatch=hatch,
+                edgecolor="none", zorder=2)
+    ax.plot(closed[:, 0], closed[:, 1], **style, zorder=3)
+    edges = np.diff(closed, axis=0)
+    middles = closed[:-1] + 0.5 * edges
+    lengths = np.linalg.norm(edges, axis=1)
+    keep = lengths > 1e-12
+    if keep.any():
+        directions = edges[keep] / lengths[keep, None]
+        size = 0.06 * float(np.ptp(closed, axis=0).max() or 1.0)
+        ax.quiver(middles[keep, 0], middles[keep, 1], directions[:, 0] * size,
+                  directions[:, 1] * size, color=style["color"], angles="xy",
+                  scale_units="xy", scale=1, width=0.012, headwidth=4, headlength=4,
+                  pivot="middle", zorder=4)
+    if number:
+        for index, (x, y) in enumerate(finite[:12]):
+            ax.text(x, y, str(index), fontsize=_FONT - 0.5, color=style["color"],
+                    ha="left" if style is RETURNED else "right", va="bottom", zorder=5)
+
+
+def _draw_clip_polygon(ax, case: CaseResult) -> list[str]:
+    vertices = _array(case.inputs.get("vertices"), (-1, 2), "vertices")
+    box = _window_box(case.inputs.get("window"))
+    expected = _polygon(case.expected)
+    returned, problem = _returned(case, _polygon)
+    low, high = _frame_2d(ax, box, [vertices, expected])
+    notes = []
+    _draw_polygon(ax, vertices, INPUT, fill=False, hatch=None, number=False)
+    _draw_polygon(ax, expected, EXPECTED, fill=True, hatch=None, number=True)
+    if len(expected) == 0:
+        notes.append("expected: nothing inside ([])")
+    if returned is not None:
+        returned, moved = _clip_to(returned, low, high)
+        if moved:
+            notes.append("returned reaches off the chart")
+        if _has_nan(returned):
+            notes.append("returned has NaN vertices")
+        if len(returned) == 0:
+            notes.append("returned: nothing inside ([])")
+        _draw_polygon(ax, returned, RETURNED, fill=True, hatch="////", number=True)
+    if problem:
+        notes.append(problem)
+    return notes
+
+
+#: Functions whose answer is one quaternion (4,), drawn through its matrix.
+_QUATERNION_ANSWERS = ("quat_from_axis_angle", "quat_multiply", "quat_conjugate",
+                       "matrix_to_quat", "arcball_quat", "arcball_update", "rotation_between")
+
+
+def _norm_notes(quats: np.ndarray) -> list[str]:
+    """A note when returned quaternions (rows) are not unit, which their picture hides."""
+    norms = np.linalg.norm(quats, axis=1)
+    off = np.abs(norms - 1.0) > 1e-6
+    if not np.any(off, where=np.isfinite(norms)):
+        return []
+    worst = norms[np.nanargmax(np.where(np.isfinite(norms), np.abs(norms - 1.0), -1.0))]
+    return [f"returned |q| = {worst:.4g}, not 1"]
+
+
+def _matrix_of(function: str, inputs: dict) -> Callable[[Any], np.ndarray]:
+    """How to turn one answer of a rotation function into the 3×3 matrix it stands for."""
+    if function in _QUATERNION_ANSWERS:
+        return lambda value: _quat_matrix(_array(value, (4,), "value"))
+    if function == "look_at":
+        # The rows of the view matrix's 3×3 block are the camera's axes in world coordinates.
+        return lambda value: _array(value, (4, 4), "value")[:3, :3].T
+    if function == "matrix_to_euler":
+        order = inputs.get("order", "xyz")
+        return lambda value: _euler_matrix(_array(value, (3,), "value"), order)
+    if function == "quat_to_axis_angle":
+        return _axis_angle_matrix
+    return lambda value: _array(value, (3, 3), "value")
+
+
+def _axis_angle_matrix(value: Any) -> np.ndarray:
+    if not isinstance(value, (tuple, list)) or len(value) != 2:
+        raise _Undrawable(f"value is {_describe(value)}, not a pair (axis, angle)")
+    axis = _array(value[0], (3,), "axis")
+    angle = _scalar(value[1], "angle")
+    return _quat_matrix(np.append(np.sin(angle / 2.0) * axis, np.cos(angle / 2.0)))
+
+
+def _draw_triads(ax, case: CaseResult) -> list[str]:
+    to_matrix = _matrix_of(case.function, case.inputs)
+    labels = "xyz"
+    notes = []
+    _scene_3d(ax)
+    if case.function in ("rotation_x", "rotation_y", "rotation_z"):
+        axis = np.eye(3)["xyz".index(case.function[-1])]
+        x, y = _project(np.array([-1.3 * axis, 1.3 * axis])).T
+        ax.plot(x, y, **INPUT)
+    elif case.function == "orthonormalize":
+        source = _array(case.inputs.get("R"), (3, 3), "R")
+        notes += ["input: " + n for n in _triad(ax, source, INPUT)]
+    elif case.function == "look_at":
+        labels = ("right", "up", "back")
+    elif case.function == "quat_to_axis_angle":
+        expected_axis = _array(case.expected[0], (3,), "axis")
+        _vector_3d(ax, 1.2 * _unit(expected_axis), INPUT, "n")
+    expected = to_matrix(case.expected)
+    _triad(ax, expected, EXPECTED, labels)
+    returned, problem = _returned(case, to_matrix)
+    if returned is not None:
+        notes += ["returned " + n for n in _triad(ax, returned, RETURNED, labels)]
+        if case.function in _QUATERNION_ANSWERS:
+            notes += _norm_notes(np.asarray(case.returned, float).reshape(1, 4))
+        if case.function == "look_at":
+            shift = _array(case.returned, (4, 4))[:3, 3] - _array(case.expected, (4, 4))[:3, 3]
+            if np.any(np.abs(shift) > 1e-6, where=~np.isnan(shift)):
+                notes.append(f"translation off by {np.linalg.norm(shift):.3g}")
+    if case.function in ("matrix_to_euler", "is_gimbal_lock") or problem:
+        notes += _angle_notes(case)
+    if problem:
+        notes.append(problem)
+    return notes
+
+
+def _angle_notes(case: CaseResult) -> list[str]:
+    if case.function != "matrix_to_euler":
+        return []
+    lines = []
+    for what, value in (("expected", case.expected), ("returned", case.returned)):
+        try:
+            degrees = np.degrees(_array(value, (3,)))
+            lines.append(f"{what} " + ", ".join(f"{d:.1f}°" for d in degrees))
+        except _Undrawable:
+            pass
+    return lines
+
+
+def _draw_gimbal(ax, case: CaseResult) -> list[str]:
+    angles = _array(case.inputs.get("angles"), (3,), "angles")
+    _scene_3d(ax)
+    _triad(ax, _euler_matrix(angles, case.inputs.get("order", "xyz")), INPUT)
+    notes = ["angles " + ", ".join(f"{d:.1f}°" for d in np.degrees(angles)),
+             f"expected {case.expected!r}"]
+    def decode(value: Any) -> bool:
+        if not isinstance(value, (bool, np.bool_)):
+            raise _Undrawable(f"value is {_describe(value)}, not a bool")
+        return bool(value)
+
+    returned, problem = _returned(case, decode)
+    notes.append(problem or f"returned {returned!r}")
+    return notes
+
+
+def _draw_vectors(ax, case: CaseResult) -> list[str]:
+    """Rotated vectors: the input vector, the rotation axis, expected and returned images."""
+    inputs = case.inputs
+    notes = []
+    if case.function == "rotation_between":
+        u = _unit(_array(inputs.get("u"), (3,), "u"))
+        v = _unit(_array(inputs.get("v"), (3,), "v"))
+        start, scale = u, 1.0
+        _scene_3d(ax)
+        _vector_3d(ax, u, INPUT, "u")
+        _vector_3d(ax, v, INPUT, "v")
+        image = lambda value: _quat_matrix(_array(value, (4,), "value")) @ u
+    else:
+        start = _array(inputs.get("v"), (3,), "v")
+        scale = max(float(np.linalg.norm(start)), 1e-9)
+        if case.function == "quat_rotate":
+            q = _array(inputs.get("q"), (4,), "q")
+            axis = q[:3]
+        else:
+            axis = _array(inputs.get("axis"), (3,), "axis")
+        _scene_3d(ax, radius=scale)
+        if np.linalg.norm(axis) > 1e-12:
+            tip = 1.3 * scale * _unit(axis)
+            x, y = _project(np.array([-tip, tip])).T
+            ax.plot(x, y, color=INPUT["color"], linestyle="-.", linewidth=1.0)
+        _vector_3d(ax, start, INPUT, "v", limit=1.4 * scale)
+        image = lambda value: _array(value, (3,), "value")
+    _vector_3d(ax, image(case.expected), EXPECTED, limit=1.4 * scale)
+    returned, problem = _returned(case, image)
+    if returned is not None:
+        if _has_nan(returned):
+            notes.append("returned has NaN")
+        elif not _vector_3d(ax, returned, RETURNED, limit=1.4 * scale):
+            notes.append("returned is longer than shown")
+    if problem:
+        notes.append(problem)
+    return notes
+
+
+def _draw_orbit(ax, case: CaseResult) -> list[str]:
+    eye = _array(case.inputs.get("eye"), (3,), "eye")
+    target = _array(case.inputs.get("target"), (3,), "target")
+    up = _unit(_array(case.inputs.get("up", (0.0, 1.0, 0.0)), (3,), "up"))
+    radius = float(np.linalg.norm(eye - target))
+    if not radius > 1e-12:
+        raise _Undrawable("eye is at the target")
+    to_scene = lambda point: (point - target) / radius
+    _scene_3d(ax)
+    old = to_scene(eye)
+    height = float(old @ up)
+    level = old - height * up
+    if np.linalg.norm(level) > 1e-9:
+        a = _unit(level)
+        b = np.cross(up, a)
+        ring = height * up + np.sqrt(max(1 - height**2, 0.0)) * (
+            np.outer(np.cos(_CIRCLE), a) + np.outer(np.sin(_CIRCLE), b))
+        ax.plot(*_project(ring).T, **INPUT)
+    _vector_3d(ax, 0.6 * up, INPUT, "up")
+    ax.plot(0, 0, "x", color="black", markersize=5)
+    ax.plot(*_project(old), "o", color=INPUT["color"], markersize=4)
+    ax.text(*_project(old), " eye", fontsize=_FONT, color=INPUT["color"])
+    notes = []
+    decode = lambda value: to_scene(_array(value, (3,), "value"))
+    expected = decode(case.expected)
+    returned, problem = _returned(case, decode)
+    for point, style, marker in ((expected, EXPECTED, "o"), (returned, RETURNED, "X")):
+        if point is None or _has_nan(point):
+            continue
+        length = float(np.linalg.norm(point))
+        if length > 1.4:
+            notes.append(f"returned is {length:.3g}× the distance: drawn at the edge")
+            point = point * (1.4 / length)
+        elif style is RETURNED and abs(length - 1) > 1e-3:
+            notes.append(f"returned is {length:.3g}× the distance from target")
+        x, y = _project(np.array([np.zeros(3), point])).T
+        ax.plot(x, y, color=style["color"], linestyle=style["linestyle"], linewidth=1.0)
+        ax.plot(x[1], y[1], marker, color=style["color"], markersize=6, zorder=5)
+    if returned is not None and _has_nan(returned):
+        notes.append("returned has NaN")
+    if problem:
+        notes.append(problem)
+    return notes
+
+
+def _viewport(ax, width: float, height: float) -> tuple[np.ndarray, float]:
+    """The viewport in pixels (y down) and its arcball circle; returns centre and radius."""
+    if not (width > 0 and height > 0):
+        raise _Undrawable("the viewport is empty")
+    pad = 0.06 * max(width, height)
+    ax.set_xlim(-pad, width + pad)
+    ax.set_ylim(height + pad, -pad)
+    ax.add_patch(Rectangle((0, 0), width, height, facecolor="#f4f4f4", edgecolor="#333333",
+                           linewidth=1.0, zorder=0))
+    centre, radius = np.array([width / 2.0, height / 2.0]), min(width, height) / 2.0
+    ax.add_patch(Circle(tuple(centre), radius, fill=False, **FAINT, zorder=1))
+    return centre, radius
+
+
+def _to_pixels(point: np.ndarray, centre: np.ndarray, radius: float) -> np.ndarray:
+    """Ball coordinates (x right, y up) to pixels (x right, y down)."""
+    return centre + radius * np.array([point[0], -point[1]])
+
+
+def _pixel_size(inputs: dict) -> tuple[float, float]:
+    return _scalar(inputs.get("width"), "width"), _scalar(inputs.get("height"), "height")
+
+
+def _draw_arcball_point(ax, case: CaseResult) -> list[str]:
+    width, height = _pixel_size(case.inputs)
+    pixel = np.array([_scalar(case.inputs.get("x"), "x"), _scalar(case.inputs.get("y"), "y")])
+    centre, radius = _viewport(ax, width, height)
+    ax.plot(*pixel, "+", color="black", markersize=8, zorder=5)
+    decode = lambda value: _array(value, (3,), "value")
+    expected = decode(case.expected)
+    returned, problem = _returned(case, decode)
+    notes = []
+    for point, style, marker, what in ((expected, EXPECTED, "o", "expected"),
+                                       (returned, RETURNED, "X", "returned")):
+        if point is None:
+            continue
+        if _has_nan(point):
+            notes.append(f"{what} has NaN")
+            continue
+        place = np.clip(_to_pixels(point, centre, radius), -width, 2 * width)
+        ax.plot(*place, marker, color=style["color"], markersize=7 if marker == "o" else 5,
+                fillstyle="none" if marker == "o" else "full", zorder=4)
+        notes.append(f"{what} z = {point[2]:.3g}, |p| = {np.linalg.norm(point):.3g}")
+    if problem:
+        notes.append(problem)
+    return notes
+
+
+def _draw_arcball_quat(ax, case: CaseResult) -> list[str]:
+    p0 = _array(case.inputs.get("p0"), (3,), "p0")
+    p1 = _array(case.inputs.get("p1"), (3,), "p1")
+    ax.plot(np.cos(_CIRCLE), np.sin(_CIRCLE), **FAINT)
+    ax.set_xlim(-1.5, 1.5)
+    ax.set_ylim(-1.5, 1.5)
+    for point, name in ((p0, "p0"), (p1, "p1")):
+        ax.plot(point[0], point[1], "o", color=INPUT["color"], markersize=4)
+        ax.text(point[0], point[1], " " + name, fontsize=_FONT, color=INPUT["color"])
+    arc = np.array([(1 - s) * p0 + s * p1 for s in np.linspace(0, 1, 21)])
+    arc /= np.linalg.norm(arc, axis=1, keepdims=True)
+    ax.plot(arc[:, 0], arc[:, 1], **INPUT)
+    decode = lambda value: _quat_matrix(_array(value, (4,), "value")) @ p0
+    notes = ["seen from +z; hollow: behind the ball; image of p0 under q"]
+    expected = decode(case.expected)
+    returned, problem = _returned(case, decode)
+    for point, style in ((expected, EXPECTED), (returned, RETURNED)):
+        if point is None or _has_nan(point):
+            continue
+        shown = np.clip(point[:2], -1.45, 1.45)
+        _arrow(ax, p0[:2], shown, style, head=7.0)
+        ax.plot(*shown, "o", color=style["color"], markersize=5,
+                fillstyle="full" if point[2] >= 0 else "none", zorder=5)
+    if returned is not None and _has_nan(returned):
+        notes.append("returned has NaN")
+    if problem:
+        notes.append(problem)
+    return notes
+
+
+def _draw_arcball_update(ax, case: CaseResult) -> list[str]:
+    width, height = _pixel_size(case.inputs)
+    start = _array(case.inputs.get("start"), (2,), "start")
+    current = _array(case.inputs.get("current"), (2,), "current")
+    centre, radius = _viewport(ax, width, height)
+    _arrow(ax, start, current, {"color": "black", "linestyle": "-", "linewidth": 1.0})
+    decode = lambda value: _quat_matrix(_array(value, (4,), "value"))
+    notes = ["orientation seen from +z (the viewer)"]
+
+    def triad(matrix: np.ndarray, style: dict) -> None:
+        for k, label in enumerate("xyz"):
+            column = matrix[:, k]
+            if _has_nan(column):
+                continue
+            tip = _to_pixels(np.clip(0.8 * column, -1.5, 1.5), centre, radius)
+            _arrow(ax, centre, tip, style, head=6.0)
+            ax.text(*tip, label, fontsize=_FONT, color=style["color"])
+
+    try:
+        triad(decode(case.inputs.get("q_down")), INPUT)
+    except _Undrawable as problem:
+        notes.append(f"q_down: {problem}")
+    triad(decode(case.expected), EXPECTED)
+    returned, problem = _returned(case, decode)
+    if returned is not None:
+        triad(returned, RETURNED)
+        if _has_nan(returned):
+            notes.append("returned has NaN")
+    if problem:
+        notes.append(problem)
+    return notes
+
+
+def _draw_values(ax, case: CaseResult) -> list[str]:
+    """Any other function: the two values as text."""
+    ax.set_xlim(0, 1)
+    ax.set_ylim(0, 1)
+    return [f"expected {_short(case.expected)}", f"returned {_short(case.returned)}"]
+
+
+def _short(value: Any, limit: int = 70) -> str:
+    if isinstance(value, np.ndarray) and value.dtype.kind in "biuf":
+        text = np.array2string(value, precision=3, suppress_small=True, separator=", ")
+    else:
+        try:
+            text = repr(value)
+        except Exception:
+            text = f"<{type(value).__name__}>"
+    text = " ".join(text.split())
+    return text if len(text) <= limit else text[: limit - 1] + "…"
+
+
+_CASE_DRAWERS: dict[str, Callable[[Any, CaseResult], list[str]]] = {
+    "outcode": _draw_outcode,
+    "clip_line": _draw_clip_line,
+    "clip_polygon": _draw_clip_polygon,
+    "is_gimbal_lock": _draw_gimbal,
+    "orbit_eye": _draw_orbit,
+    "quat_rotate": _draw_vectors,
+    "rotate_axis_angle": _draw_vectors,
+    "rotation_between": _draw_vectors,
+    "arcball_point": _draw_arcball_point,
+    "arcball_quat": _draw_arcball_quat,
+    "arcball_update": _draw_arcball_update,
+}
+for _name in ("rotation_x", "rotation_y", "rotation_z", "euler_to_matrix", "matrix_to_euler",
+              "look_at", "orthonormalize", "quat_from_axis_angle", "quat_multiply",
+              "quat_conjugate", "quat_to_axis_angle", "quat_to_matrix", "matrix_to_quat"):
+    _CASE_DRAWERS[_name] = _draw_triads
+del _name
+
+
+# --------------------------------------------------------------------------------------------
+# slerp and nlerp: the paths on the sphere and the angle against t
+# --------------------------------------------------------------------------------------------
+
+
+class _Path:
+    """The interpolation cases that share one pair (q0, q1), sorted by t."""
+
+    def __init__(self, q0: np.ndarray, q1: np.ndarray):
+        self.q0, self.q1 = q0, q1
+        self.t: list[np.ndarray] = []
+        self.expected: list[np.ndarray] = []
+        self.returned: list[np.ndarray] = []
+        self.labels: list[str] = []
+        self.failed = False
+        self.problems: list[str] = []
+
+    def add(self, case: CaseResult) -> None:
+        t = np.atleast_1d(_array(case.inputs.get("t"), None, "t")).ravel()
+        expected = _array(case.expected, None, "expected").reshape(-1, 4)
+        if len(expected) != len(t):
+            raise _Undrawable("expected does not match t")
+        returned, problem = _returned(
+            case, lambda value: _array(value, np.shape(case.expected), "value").reshape(-1, 4))
+        if returned is None:
+            returned = np.full_like(expected, np.nan)
+            self.problems.append(f"{_label(case)}: {problem}")
+        elif _has_nan(returned):
+            self.problems.append(f"{_label(case)}: returned has NaN")
+        else:
+            self.problems += [f"{_label(case)}: {n}" for n in _norm_notes(returned)]
+        self.t.append(t)
+        self.expected.append(expected)
+        self.returned.append(returned)
+        self.labels.append(_label(case))
+        self.failed = self.failed or not case.passed
+
+    def arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        t = np.concatenate(self.t)
+        order = np.argsort(t, kind="stable")
+        return t[order], np.vstack(self.expected)[order], np.vstack(self.returned)[order]
+
+
+def _paths(cases: list[CaseResult]) -> tuple[list[_Path], list[str]]:
+    paths: dict[tuple, _Path] = {}
+    problems = []
+    for case in cases:
+        try:
+            q0 = _array(case.inputs.get("q0"), (4,), "q0")
+            q1 = _array(case.inputs.get("q1"), (4,), "q1")
+            key = tuple(np.round(np.concatenate([q0, q1]), 9))
+            path = paths.setdefault(key, _Path(q0, q1))
+            path.add(case)
+        except _Undrawable as problem:
+            problems.append(f"{_label(case)}: {problem}")
+    return list(paths.values()), problems
+
+
+def _angle_from(q0: np.ndarray, quats: np.ndarray) -> np.ndarray:
+    """Rotation angle in degrees between q0 and each row (q ≡ −q)."""
+    norms = np.linalg.norm(quats, axis=1) * np.linalg.norm(q0)
+    cosine = np.abs(quats @ q0) / np.where(norms > 0, norms, np.nan)
+    return np.degrees(2.0 * np.arccos(np.clip(cosine, 0.0, 1.0)))
+
+
+def _reference_vector(path: _Path) -> np.ndarray:
+    """The world axis whose path between q0 and q1 is longest, so that the path is visible."""
+    begin, end = _quat_matrix(_unit(path.q0)), _quat_matrix(_unit(path.q1))
+    moves = np.linalg.norm(end - begin, axis=0)
+    return np.eye(3)[int(np.argmax(moves))]
+
+
+def _draw_interpolation(fig, function_result: FunctionResult, selected: list[CaseResult],
+                        boxes: list[list[float]]) -> list[str]:
+    """Two panels: the reference vector's path on the sphere, and the angle from q0 against t."""
+    paths, problems = _paths(selected)
+    paths.sort(key=lambda path: not path.failed)
+    paths = paths[:2]
+    sphere = _panel(fig, boxes[0])
+    angle = _panel(fig, boxes[1], ticks=True)
+    _scene_3d(sphere)
+    angle.set_xlabel("t", fontsize=_FONT, labelpad=1)
+    angle.set_ylabel("angle from q0 (°)", fontsize=_FONT, labelpad=1)
+    names = []
+    top = 10.0
+    for index, path in enumerate(paths):
+        t, expected, returned = path.arrays()
+        fade = 1.0 if index == 0 or path.failed else 0.45
+        vector = _reference_vector(path)
+        ends = _project(np.array([_quat_matrix(_unit(q)) @ vector for q in (path.q0, path.q1)]))
+        sphere.plot(*ends.T, "o", color=INPUT["color"], markersize=3)
+        for quats, style, marker in ((expected, EXPECTED, "o"), (returned, RETURNED, "x")):
+            finite = ~np.isnan(quats).any(axis=1)
+            if not finite.any():
+                continue
+            norms = np.linalg.norm(quats[finite], axis=1)
+            unit = quats[finite] / np.where(norms > 0, norms, 1.0)[:, None]
+            trace = np.array([_quat_matrix(q) @ vector for q in unit])
+            sphere.plot(*_project(trace).T, marker=marker, markersize=3, alpha=fade, **style)
+            degrees = _angle_from(path.q0, quats[finite])
+            angle.plot(t[finite], degrees, marker=marker, markersize=3, alpha=fade, **style)
+            top = max(top, float(np.nanmax(degrees, initial=0.0)))
+        # The straight line of constant angular speed from q0 to q1 the short way.
+        full = float(_angle_from(path.q0, path.q1[None, :])[0])
+        angle.plot([0, 1], [0, full], **FAINT, zorder=0)
+        names.append(("failed: " if path.failed else "passed: ") + ", ".join(path.labels[:3])
+                     + (" …" if len(path.labels) > 3 else ""))
+        problems += path.problems
+    sphere.set_title("path of one axis on the sphere", fontsize=_FONT + 0.5, pad=2)
+    angle.set_title("angle from q0 against t", fontsize=_FONT + 0.5, pad=2)
+    all_t = np.concatenate([np.concatenate(p.t) for p in paths]) if paths else np.array([0.0, 1.0])
+    angle.set_xlim(min(0.0, float(np.nanmin(all_t))) - 0.05, max(1.0, float(np.nanmax(all_t))) + 0.05)
+    angle.set_ylim(0, min(top, 360.0) * 1.08)
+    _note(sphere, names + problems[:3], top=False)
+    return []
+
+
+# --------------------------------------------------------------------------------------------
+# The figure
+# --------------------------------------------------------------------------------------------
+
+
+def _label(case: CaseResult) -> str:
+    return case.case_id.split("/", 1)[-1]
+
+
+def _panel(fig, box: list[float], ticks: bool = False):
+    ax = fig.add_axes(box)
+    if ticks:
+        ax.tick_params(labelsize=_FONT - 1, length=2, pad=1)
+    else:
+        ax.set_aspect("equal", adjustable="box")
+        ax.set_xticks([])
+        ax.set_yticks([])
+        for spine in ax.spines.values():
+            spine.set_color("#cccccc")
+    return ax
+
+
+def _case_title(case: CaseResult) -> str:
+    verdict = "passed" if case.passed else case.status
+    seen = "visible" if case.visible else "hidden"
+    size = f" · error {case.error:.2g}" if isinstance(case.error, (int, float)) and not (
+        case.passed) and np.isfinite(case.error) else ""
+    return f"{_label(case)}\n{verdict} · {seen}{size}"
+
+
+def _draw_case(fig, box: list[float], case: CaseResult) -> None:
+    ax = _panel(fig, box)
+    ax.set_title(_case_title(case), fontsize=_FONT + 0.5, pad=2,
+                 color="#333333" if case.passed else "#b22222")
+    drawer = _CASE_DRAWERS.get(case.function, _draw_values)
+    try:
+        notes = drawer(ax, case)
+    except _Undrawable as problem:
+        notes = [f"cannot draw: {problem}"]
+    except Exception as problem:  # a picture must never stop the feedback
+        notes = [f"cannot draw: {type(problem).__name__}: {problem}"]
+    _note(ax, [n for n in notes if n])
+
+
+def _draw_text_cases(fig, box: list[float], cases: list[CaseResult]) -> None:
+    """Bad-input cases as text: what should have been raised and what happened."""
+    ax = _panel(fig, box)
+    ax.set_xlim(0, 1)
+    ax.set_ylim(0, 1)
+    failed = sum(not c.passed for c in cases)
+    ax.set_title(f"bad input: {failed} of {len(cases)} failed", fontsize=_FONT + 0.5, pad=2,
+                 color="#b22222" if failed else "#333333")
+    lines = []
+    for case in sorted(cases, key=lambda c: c.passed)[:5]:
+        happened = case.message or ("raised it" if case.passed else f"returned {_short(case.returned, 30)}")
+        lines.append(f"{_label(case)}: should raise {case.raises}; {happened}")
+    if len(cases) > 5:
+        lines.append(f"… and {len(cases) - 5} more")
+    _note(ax, lines, top=True)
+
+
+def _select(cases: list[CaseResult], room: int) -> list[CaseResult]:
+    """Failed cases first, then one passed case for context when there is room."""
+    failed = [c for c in cases if not c.passed]
+    passed = [c for c in cases if c.passed]
+    if failed and passed and room >= 2:
+        return failed[: room - 1] + passed[:1]
+    return (failed + passed)[:room] if failed else passed[: min(room, 2)]
+
+
+def figure_for(function_result: FunctionResult) -> Figure | None:
+    """The comparison picture of one function's cases: expected against returned.
+
+    Parameters
+    ----------
+    function_result : FunctionResult
+        One graded function with its cases.
+
+    Returns
+    -------
+    matplotlib.figure.Figure or None
+        A figure on an Agg canvas of at most :data:`MAX_PANELS` panels (about
+        ``2.2 × panels`` by 2.6 inches at 80 dpi), or ``None`` when the function has no cases.
+        Values that cannot be drawn are described in the panels; this function does not raise
+        on anything a submission returned.
+    """
+    cases = list(function_result.cases)
+    if not cases:
+        return None
+    # Overflow and NaN in a submission's numbers are expected here; they are reported in the
+    # panels, so NumPy's warnings about them would only be noise (errstate is thread-local).
+    with np.errstate(all="ignore"):
+        return _figure(function_result, cases)
+
+
+def _figure(function_result: FunctionResult, cases: list[CaseResult]) -> Figure:
+    bad_input = [c for c in cases if c.raises is not None]
+    drawable = [c for c in cases if c.raises is None]
+    show_text = bool(bad_input) and (any(not c.passed for c in bad_input) or not drawable)
+    interpolation = function_result.function in ("slerp", "nlerp") and bool(drawable)
+    if interpolation:
+        selected = [c for c in drawable if not c.passed] + [c for c in drawable if c.passed]
+        panels = 2 + show_text
+    else:
+        selected = _select(drawable, MAX_PANELS - show_text)
+        panels = len(selected) + show_text
+
+    fig = Figure(figsize=(PANEL_WIDTH_IN * max(panels, 1.6), FIGURE_HEIGHT_IN), dpi=DPI)
+    FigureCanvasAgg(fig)
+    gap = 0.04 / max(panels, 1)
+    width = (1.0 - gap * (panels + 1)) / panels
+    left_margin = 0.05 if interpolation else 0.0
+    boxes = [[gap + i * (width + gap) + left_margin * (i < 2), 0.12,
+              width - left_margin * (i < 2), 0.68] for i in range(panels)]
+
+    failed = sum(not c.passed for c in cases)
+    fig.suptitle(f"{function_result.function}: {failed} of {len(cases)} cases failed · "
+                 f"{function_result.score:.3g}/{function_result.points:.3g} points",
+                 fontsize=_FONT + 2, y=0.985, color="#b22222" if failed else "#222222")
+    if interpolation:
+        _draw_interpolation(fig, function_result, selected, boxes)
+    else:
+        for box, case in zip(boxes, selected):
+            _draw_case(fig, box, case)
+    if show_text:
+        _draw_text_cases(fig, boxes[-1], bad_input)
+    fig.legend(handles=[Line2D([], [], label="expected", **EXPECTED),
+                        Line2D([], [], label="returned", **RETURNED),
+                        Line2D([], [], label="input", **INPUT)],
+               loc="lower center", ncol=3, fontsize=_FONT, frameon=False,
+               bbox_to_anchor=(0.5, 0.0), handlelength=2.5)
+    return fig
+
+
+def png_bytes(fig: Figure) -> bytes:
+    """The figure as PNG bytes (Agg), at the figure's own size and dpi."""
+    if fig.canvas is None or not isinstance(fig.canvas, FigureCanvasAgg):
+        FigureCanvasAgg(fig)
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", dpi=fig.dpi)
+    return buffer.getvalue()
+
+
+def _file_part(name: str) -> str:
+    """A name safe as part of a file name: letters, digits, ``_`` and ``-`` only."""
+    return re.sub(r"[^A-Za-z0-9_-]+", "_", name).strip("_") or "unnamed"
+
+
+def save_figures(result: AssignmentResult, out_dir: str | os.PathLike) -> dict[str, Path]:
+    """Draw one PNG per graded function into ``out_dir``.
+
+    Parameters
+    ----------
+    result : AssignmentResult
+    out_dir : str or PathLike
+        Created if missing. Files are named ``<assignment>-<function>.png``.
+
+    Returns
+    -------
+    dict of str to Path
+        Function name -> the PNG written; functions without cases have no picture.
+    """
+    folder = Path(out_dir)
+    folder.mkdir(parents=True, exist_ok=True)
+    written = {}
+    for function_result in result.functions:
+        fig = figure_for(function_result)
+        if fig is None:
+            continue
+        path = folder / f"{_file_part(result.assignment)}-{_file_part(function_result.function)}.png"
+        path.write_bytes(png_bytes(fig))
+        written[function_result.function] = path
+    return written

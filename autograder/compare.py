@@ -335,6 +335,46 @@ def _quaternion_path(expected, returned, **options) -> Verdict:
     return Verdict(True, "", worst)
 
 
+def _quaternion_matrix(q: np.ndarray) -> np.ndarray:
+    x, y, z, w = q / np.linalg.norm(q)
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+    ])
+
+
+def _shortest_arc(expected, returned, *, u=None, v=None, **options) -> Verdict:
+    """rotation_between's answer: a unit quaternion turning u's direction onto v's, shortest way.
+
+    For opposite directions every half turn about an axis perpendicular to u is right, so the
+    answer is judged by what it does (and its angle), not against one expected quaternion.
+    """
+    got = _shaped(returned, (4,), "a quaternion: an array of shape (4,), [x, y, z, w]")
+    _finite(got)
+    atol, rtol = _tolerance(options)
+    norm = float(np.linalg.norm(got))
+    if abs(norm - 1.0) > atol + rtol:
+        raise _Failed(f"not a unit quaternion: its norm is {norm:.6g}", abs(norm - 1.0))
+    if u is None or v is None:
+        return _quaternion(expected, got, **options)
+    u_hat = np.asarray(u, dtype=float) / np.linalg.norm(u)
+    v_hat = np.asarray(v, dtype=float) / np.linalg.norm(v)
+    turned = _quaternion_matrix(got) @ u_hat
+    miss = float(np.abs(turned - v_hat).max())
+    if miss > atol + rtol:
+        raise _Failed(
+            f"it turns u onto {_fmt(turned)}, not onto v's direction {_fmt(v_hat)} "
+            f"(off by {miss:.3g})", miss)
+    want_angle = math.atan2(np.linalg.norm(np.cross(u_hat, v_hat)), float(np.dot(u_hat, v_hat)))
+    got_angle = 2.0 * math.atan2(float(np.linalg.norm(got[:3])), abs(float(got[3])))
+    if abs(got_angle - want_angle) > atol + rtol * want_angle + 1e-7:
+        raise _Failed(
+            f"it turns by {got_angle:.6g} rad, but the shortest arc is {want_angle:.6g} rad",
+            abs(got_angle - want_angle))
+    return Verdict(True, "", miss)
+
+
 def _rotation_matrix(expected, returned, **options) -> Verdict:
     want = np.asarray(expected, dtype=float)
     got = _shaped(returned, want.shape, f"a matrix of shape {want.shape}")
@@ -702,6 +742,7 @@ COMPARISONS: dict[str, Callable[..., Verdict]] = {
         "quaternion_signed": _quaternion_signed,
         "quaternion_path": _quaternion_path,
         "rotation_matrix": _rotation_matrix,
+        "shortest_arc": _shortest_arc,
         "euler": _euler,
         "axis_angle": _axis_angle,
         "segment_or_none": _segment_or_none,
@@ -775,4 +816,6 @@ def same(kind: str, model: Any, returned: Any, **options) -> bool:
             return False
     if kind in ("euler", "axis_angle"):
         return compare(kind, model, returned, validity=False, **options).ok
+    if kind == "shortest_arc":
+        return compare("quaternion", model, returned, **options).ok
     return compare(kind, model, returned, **options).ok

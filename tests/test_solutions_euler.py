@@ -73,12 +73,13 @@ def test_matrix_to_euler_returns_the_angles_away_from_gimbal_lock(order, seed):
     assert_close(matrix_to_euler(scipy_matrix(angles, order), order), angles, 1e-12, "angles")
 
 
-NEAR_LOCK = {f"{sign}pi/2{offset:+g}": (sign * HALF_PI - math.copysign(offset, sign))
-             for sign in (1, -1) for offset in (0, 1e-15, 1e-12, 1e-9, 1e-6)}
+# The middle angle at ±π/2 and moved towards 0 by a small offset.
+NEAR_LOCK = {f"{name}-pi/2-by-{offset:g}": sign * (HALF_PI - offset)
+             for name, sign in (("plus", 1), ("minus", -1)) for offset in (0, 1e-15, 1e-12, 1e-9, 1e-6)}
 
 
 @pytest.mark.parametrize("order", ORDERS)
-@pytest.mark.parametrize("middle", NEAR_LOCK.values(), ids=[k.replace("1pi", "pi") for k in NEAR_LOCK])
+@pytest.mark.parametrize("middle", NEAR_LOCK.values(), ids=NEAR_LOCK.keys())
 def test_matrix_to_euler_rebuilds_matrices_at_and_near_gimbal_lock(order, middle):
     matrix = scipy_matrix([0.7, middle, -2.1], order)
     check_matrix_to_euler(matrix_to_euler, matrix, order, atol=1e-13)

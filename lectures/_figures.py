@@ -157,7 +157,9 @@ def render(parts, position=(4.0, -3.0, 2.5), focal_point=(0, 0, 0), up=(0, 0, 1)
 
     Parameters
     ----------
-    parts : list of (pyvista.DataSet, colour) or (pyvista.DataSet, colour, opacity)
+    parts : list of tuples ``(mesh, colour[, opacity[, style]])``
+        ``style`` is PyVista's: ``"surface"`` (the default), ``"wireframe"`` or ``"points"``.
+        A surface squashed flat has no area and renders as nothing; its wireframe still shows.
     position, focal_point, up : array_like, shape (3,)
         The camera, exactly as ``gluLookAt`` takes it: the eye, the point looked at and the
         direction that should appear upwards.
@@ -171,9 +173,9 @@ def render(parts, position=(4.0, -3.0, 2.5), focal_point=(0, 0, 0), up=(0, 0, 1)
     plotter = pv.Plotter(off_screen=True, window_size=size)
     plotter.set_background(background)
     for part in parts:
-        mesh, colour, *rest = part
-        plotter.add_mesh(mesh, color=colour, opacity=rest[0] if rest else 1.0,
-                         smooth_shading=True)
+        mesh, colour, opacity, style = (*part, 1.0, "surface")[:4]
+        plotter.add_mesh(mesh, color=colour, opacity=opacity, style=style, line_width=2,
+                         smooth_shading=style == "surface")
     plotter.camera.position = tuple(position)
     plotter.camera.focal_point = tuple(focal_point)
     plotter.camera.up = tuple(up)

@@ -158,12 +158,16 @@ def read_lecture(unit: Unit) -> nbformat.NotebookNode:
     return mark_slides(nb)
 
 
-def _failing_cell(nb: nbformat.NotebookNode) -> tuple[int, str]:
-    """The number (counting from 1) and source of the first cell whose output is an error."""
+def _failing_cell(nb: nbformat.NotebookNode) -> int:
+    """The number (counting from 1) of the first cell whose output is an error.
+
+    nbclient's own message carries the cell's source and the traceback; this adds where the
+    cell is in the lecture.
+    """
     for number, cell in enumerate(nb.cells, start=1):
         if cell.cell_type == "code" and any(o.output_type == "error" for o in cell.outputs):
-            return number, cell.source
-    return 0, ""
+            return number
+    return 0
 
 
 async def execute(unit: Unit, nb: nbformat.NotebookNode, timeout: int) -> nbformat.NotebookNode:
@@ -185,10 +189,9 @@ async def execute(unit: Unit, nb: nbformat.NotebookNode, timeout: int) -> nbform
     try:
         await client.async_execute(env=env)
     except CellExecutionError as error:
-        number, source = _failing_cell(nb)
+        number = _failing_cell(nb)
         raise LectureError(
-            f"lecture {unit.name} ({unit.path.name}): cell {number} raised\n"
-            f"--- cell {number} ---\n{source}\n--- error ---\n{error}"
+            f"lecture {unit.name} ({unit.path.name}): cell {number} raised\n{error}"
         ) from error
     except (CellTimeoutError, DeadKernelError) as error:
         running = next(

@@ -7,6 +7,8 @@ argument was wrong: ``"axis must not be the zero vector"``.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 #: The six Tait–Bryan orders (three distinct axes), as the contract lists them.
@@ -62,7 +64,7 @@ def as_unit(value, name: str, size: int) -> np.ndarray:
         Wrong shape, non-finite entries, or the zero vector (which has no direction).
     """
     vector = as_array(value, name, (size,))
-    length = np.linalg.norm(vector)
+    length = math.hypot(*vector)  # scaled internally: tiny vectors keep their direction
     if length == 0.0:
         raise ValueError(f"{name} must not be the zero vector")
     return vector / length

@@ -144,7 +144,7 @@ def quat_to_axis_angle(q):
     if q[3] < 0:
         q = -q
     vector, scalar = q[:3], q[3]
-    sin_half = np.linalg.norm(vector)
+    sin_half = math.hypot(*vector)  # unlike sqrt(x² + y² + z²), no underflow for tiny angles
     angle = 2.0 * math.atan2(sin_half, scalar)
     if sin_half == 0.0:
         return np.array([1.0, 0.0, 0.0]), 0.0

@@ -193,7 +193,7 @@ def concept_answer_literal(concept: Concept) -> str:
         return "{" + ", ".join(f'"{axis}"' for axis in sorted(answer)) + "}"
     if concept.kind == "quaternion":
         return "[" + ", ".join(f"{float(value)!r}" for value in answer) + "]"
-    return repr(answer)
+    return f"\"{answer}\"" if isinstance(answer, str) else repr(answer)
 
 
 def concept_solution_source(concept: Concept) -> str:

@@ -1,0 +1,102 @@
+"""What goes into the sandbox (calls) and what comes out (outcomes, cell reports, the run)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+#: Outcomes of one call.
+CALL_STATUSES = ("ok", "raised", "timeout", "crash", "missing", "bad-value")
+
+
+@dataclass(frozen=True)
+class Call:
+    """One call of a student function.
+
+    Attributes
+    ----------
+    case_id : str
+        Unique within a run, e.g. ``"clip_line/through-corner"``.
+    function : str
+        Name of the function in the submission's namespace.
+    args, kwargs
+        Plain data: int, float (nan and inf included), bool, None, str, list, tuple, dict and
+        NumPy arrays of numeric or boolean dtype.
+    """
+
+    case_id: str
+    function: str
+    args: tuple = ()
+    kwargs: dict = field(default_factory=dict)
+
+
+@dataclass
+class CallOutcome:
+    """What one call gave.
+
+    Attributes
+    ----------
+    case_id : str
+    status : str
+        One of :data:`CALL_STATUSES`: ``"ok"`` (``value`` holds the answer), ``"raised"``
+        (``exception`` names it), ``"timeout"``, ``"crash"`` (the child died during the call),
+        ``"missing"`` (no such function), ``"bad-value"`` (an answer that is not plain data).
+    value : Any
+        The decoded answer: NumPy arrays (numeric or boolean dtypes), NumPy scalars, tuples,
+        lists, dicts, int, float, complex, bool, str or None.
+    exception : str or None
+        The nearest *builtin* exception class of what was raised (a student class named
+        ``ValueError`` that does not derive from ``ValueError`` is reported by its builtin base).
+    message : str
+        The exception message, or what went wrong; capped.
+    """
+
+    case_id: str
+    status: str
+    value: Any = None
+    exception: str | None = None
+    message: str = ""
+
+
+@dataclass
+class CellReport:
+    """Whether one cell (or a module's body) ran.
+
+    ``message`` is e.g. ``"NameError: name 'x' is not defined (cell 3, line 2)"`` or
+    ``"timed out after 5 s"``.
+    """
+
+    label: str
+    ok: bool
+    message: str = ""
+
+
+@dataclass
+class SandboxRun:
+    """Everything a run of one program gave.
+
+    Attributes
+    ----------
+    outcomes : dict of str to CallOutcome
+        One per call, always.
+    cells : list of CellReport
+        One per cell of the program, in order.
+    stdout : str
+        The child's stdout and stderr together, capped, with a note where it was cut.
+    confinement : str
+        ``"bubblewrap"`` or ``"rlimits-only"``.
+    notes : list of str
+        Warnings for the results: weaker confinement, limits that killed the child, relaunches.
+    uid : int or None
+        The unprivileged uid the child ran as (when the grader is root), else ``None``.
+    seconds : float
+        Wall time of the run.
+    """
+
+    outcomes: dict[str, CallOutcome]
+    cells: list[CellReport]
+    stdout: str
+    confinement: str
+    notes: list[str] = field(default_factory=list)
+    uid: int | None = None
+    seconds: float = 0.0

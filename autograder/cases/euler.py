@@ -84,17 +84,20 @@ def _euler_to_matrix_cases() -> list[Case]:
 def _matrix_to_euler_cases() -> list[Case]:
     result = []
     triples = [
-        ("generic", (0.1, 0.2, 0.3), "a generic turn"),
-        ("gimbal-lock-up", (0.4, HALF_PI, -0.7), "middle angle +π/2: gimbal lock"),
-        ("gimbal-lock-down", (-1.1, -HALF_PI, 0.5), "middle angle −π/2: gimbal lock"),
-        ("near-gimbal-lock", (0.4, HALF_PI - 1e-7, -0.7), "a hair from gimbal lock"),
-        ("folded", (2.5, 2.0, -3.0), "middle angle beyond π/2: angles folded into range"),
+        ("generic", (0.1, 0.2, 0.3), {}, "a generic turn"),
+        ("gimbal-lock-up", (0.4, HALF_PI, -0.7), {}, "middle angle +π/2: gimbal lock"),
+        ("gimbal-lock-down", (-1.1, -HALF_PI, 0.5), {}, "middle angle −π/2: gimbal lock"),
+        # A hair from the lock, good libraries trade ~1e-7 of accuracy for stability.
+        ("near-gimbal-lock", (0.4, HALF_PI - 1e-7, -0.7), {"atol": 1e-6},
+         "a hair from gimbal lock"),
+        ("folded", (2.5, 2.0, -3.0), {}, "middle angle beyond π/2: angles folded into range"),
     ]
     for order in ORDERS:
-        for label, angles, about in triples:
+        for label, angles, tolerance, about in triples:
             result.append(case(
                 "matrix_to_euler", f"{order}-{label}", euler_matrix(angles, order),
-                kwargs={"order": order}, comparison="euler", tolerance={"order": order},
+                kwargs={"order": order}, comparison="euler",
+                tolerance={"order": order, **tolerance},
                 visible=(order, label) in (("xyz", "generic"), ("xyz", "gimbal-lock-up")),
                 about=f"order {order}: {about}"))
     result.append(case("matrix_to_euler", "identity", np.eye(3), comparison="euler",

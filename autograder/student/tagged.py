@@ -1,25 +1,25 @@
-"""Plain JSON with tags for the values JSON has no word for: arrays, tuples, NaN and infinities.
+"""Read the tagged JSON of the precomputed visible cases (the grader's wire format).
 
-The precomputed visible cases in ``data/<assignment>.json`` are stored this way, so that they are
-readable and diffable and can be loaded without unpickling anything.
+``data/<assignment>.json`` is written by ``python -m autograder.student_data`` with the encoder
+of :mod:`autograder.sandbox.wire`, the one plain-data format of the kit; this module is the
+student side's reader of it, so that the bundle needs neither the sandbox nor pickle.
 
-============================  ==========================================================
-Python value                  JSON
-============================  ==========================================================
-``None``, bool, int, str      themselves
-finite float                  a number
-NaN, +inf, -inf               ``{"__float__": "nan"}``, ``"inf"``, ``"-inf"``
-tuple                         ``{"__tuple__": [items]}``
-list                          a list of items
-dict with str keys            ``{"__dict__": {key: item}}`` (so a key can never look like a tag)
-``numpy.ndarray``             ``{"__ndarray__": nested list, "dtype": "float64", "shape": [..]}``
-NumPy scalar                  the Python scalar it holds
-============================  ==========================================================
+=====================  ==========================================================================
+JSON                   Python value
+=====================  ==========================================================================
+number, str, bool      itself; ``null`` is ``None``
+``{"__float__": s}``   ``nan``, ``inf`` or ``-inf``
+``{"__complex__": …}`` a complex number ``[re, im]``
+``{"__tuple__": …}``   a tuple
+``{"__dict__": …}``    a dict from its ``[key, value]`` pairs
+``{"__scalar__": …}``  a NumPy scalar of the given ``dtype``
+``{"__ndarray__": …}`` a NumPy array of the given ``dtype`` and ``shape``
+=====================  ==========================================================================
 
 Examples
 --------
->>> import numpy as np
->>> decode(encode((np.array([1.0, float("nan")]), None)))
+>>> decode({"__tuple__": [{"__ndarray__": [1.0, {"__float__": "nan"}], "dtype": "float64",
+...                        "shape": [2]}, None]})
 (array([ 1., nan]), None)
 """
 
@@ -30,105 +30,60 @@ from typing import Any
 
 import numpy as np
 
-_SPECIAL_FLOATS = {"nan": math.nan, "inf": math.inf, "-inf": -math.inf}
+_NONFINITE = {"nan": math.nan, "inf": math.inf, "-inf": -math.inf}
 
 
-def _encode_float(value: float) -> Any:
-    if math.isnan(value):
-        return {"__float__": "nan"}
-    if math.isinf(value):
-        return {"__float__": "inf" if value > 0 else "-inf"}
-    return value
-
-
-def encode(value: Any) -> Any:
-    """Turn a value made of the types in the module's table into JSON-ready data.
-
-    Parameters
-    ----------
-    value : Any
-        ``None``, bool, int, float, str, tuple, list, dict with str keys, NumPy arrays and
-        scalars, nested in any way.
-
-    Returns
-    -------
-    Any
-        Data that :func:`json.dumps` writes with ``allow_nan=False``.
-
-    Raises
-    ------
-    TypeError
-        For any other type (a function, an object), which has no place in the data.
-    """
-    if value is None or isinstance(value, (bool, str)):
-        return value
-    if isinstance(value, np.generic):
-        return encode(value.item())
-    if isinstance(value, int):
-        return value
-    if isinstance(value, float):
-        return _encode_float(value)
-    if isinstance(value, np.ndarray):
-        if value.dtype.kind not in "biuf":
-            raise TypeError(f"cannot encode an array of dtype {value.dtype}")
-        flat = [_encode_float(float(x)) if value.dtype.kind == "f" else x.item()
-                for x in value.ravel()]
-        return {"__ndarray__": np.array(flat, dtype=object).reshape(value.shape).tolist()
-                if value.ndim else flat[0],
-                "dtype": value.dtype.str.lstrip("<>=|") if value.dtype.kind != "b" else "bool",
-                "shape": list(value.shape)}
-    if isinstance(value, tuple):
-        return {"__tuple__": [encode(item) for item in value]}
-    if isinstance(value, list):
-        return [encode(item) for item in value]
-    if isinstance(value, dict):
-        if not all(isinstance(key, str) for key in value):
-            raise TypeError("only dicts with str keys can be encoded")
-        return {"__dict__": {key: encode(item) for key, item in value.items()}}
-    raise TypeError(f"cannot encode a value of type {type(value).__name__}")
-
-
-def _decode_float(item: Any) -> Any:
-    if isinstance(item, dict) and set(item) == {"__float__"}:
-        return _SPECIAL_FLOATS[item["__float__"]]
+def _number(item: Any) -> Any:
+    """A scalar of a nested array: a number or a tagged float or complex."""
+    if isinstance(item, dict):
+        if set(item) == {"__float__"}:
+            return _NONFINITE[item["__float__"]]
+        if set(item) == {"__complex__"}:
+            real, imag = (_number(part) for part in item["__complex__"])
+            return complex(real, imag)
+        raise ValueError(f"not a number: {item!r}")
     return item
 
 
-def _decode_nested(item: Any) -> Any:
-    if isinstance(item, list):
-        return [_decode_nested(x) for x in item]
-    return _decode_float(item)
+def _nested(items: Any) -> Any:
+    if isinstance(items, list):
+        return [_nested(item) for item in items]
+    return _number(items)
 
 
 def decode(data: Any) -> Any:
-    """Invert :func:`encode`.
+    """The Python value that tagged JSON data stands for.
 
     Parameters
     ----------
     data : Any
-        What :func:`json.loads` read from data written by :func:`encode`.
+        What :func:`json.loads` read from a file written with the wire encoder.
 
     Returns
     -------
     Any
-        The original value; arrays come back with their dtype and shape.
+        ``None``, numbers, strings, tuples, lists, dicts and NumPy arrays, as in the module's
+        table.
 
     Raises
     ------
     ValueError
-        For a dict that carries no known tag.
+        For a dict that is not one of the tags.
     """
     if isinstance(data, list):
         return [decode(item) for item in data]
     if not isinstance(data, dict):
         return data
-    if set(data) == {"__float__"}:
-        return _decode_float(data)
-    if set(data) == {"__tuple__"}:
+    keys = set(data)
+    if keys in ({"__float__"}, {"__complex__"}):
+        return _number(data)
+    if keys == {"__tuple__"}:
         return tuple(decode(item) for item in data["__tuple__"])
-    if set(data) == {"__dict__"}:
-        return {key: decode(item) for key, item in data["__dict__"].items()}
-    if set(data) == {"__ndarray__", "dtype", "shape"}:
-        values = _decode_nested(data["__ndarray__"])
+    if keys == {"__dict__"}:
+        return {decode(key): decode(value) for key, value in data["__dict__"]}
+    if keys == {"__scalar__", "dtype"}:
+        return np.array(_number(data["__scalar__"]), dtype=data["dtype"])[()]
+    if keys == {"__ndarray__", "dtype", "shape"}:
+        values = _nested(data["__ndarray__"])
         return np.array(values, dtype=data["dtype"]).reshape(data["shape"])
-    raise ValueError(f"not a tagged value: keys {sorted(data)}")
+    raise ValueError(f"not a tagged value: keys {sorted(keys)}")

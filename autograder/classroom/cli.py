@@ -139,7 +139,8 @@ def grade_class(
         For an assignment the gradebook does not know (``nbgrader generate_assignment`` not run).
     """
     layout = load_layout(course_dir, reports)
-    known = gradebook_assignments(layout)
+    # An assignment is ready once `nbgrader generate_assignment` has stored its notebooks.
+    known = {name: info for name, info in gradebook_assignments(layout).items() if info.notebooks}
     wanted = list(assignments) if assignments else [a for a in ASSIGNMENTS if a in known]
     for name in wanted:
         if name not in ASSIGNMENTS:

@@ -329,3 +329,58 @@ def check_slerp(slerp, q0, q1, t, atol=1e-9):
     # The path starts at +q0 and stays on its side while t is in [0, 1] (shorter way).
     inside = (np.atleast_1d(t) >= 0) & (np.atleast_1d(t) <= 1)
     assert np.all(rows[inside] @ q0_hat >= -atol), "the path leaves q0's hemisphere"
+
+
+# --- properties -----------------------------------------------------------------------------
+
+
+def check_rotation_matrix(R, atol=1e-12):
+    """Orthonormal with determinant +1."""
+    R = np.asarray(R, dtype=float)
+    assert R.shape == (3, 3), f"shape {R.shape}"
+    assert_close(R.T @ R, np.eye(3), atol, "R^T R")
+    assert abs(np.linalg.det(R) - 1) <= atol, f"det {np.linalg.det(R)}"
+
+
+def check_q_and_minus_q_give_one_matrix(quat_to_matrix, q, atol=1e-14):
+    q = np.asarray(q, dtype=float)
+    assert_close(call(quat_to_matrix, -q), call(quat_to_matrix, q), atol, "matrix of -q")
+
+
+def check_product_composes_matrices(quat_multiply, quat_to_matrix, q1, q2, atol=1e-12):
+    """``quat_to_matrix(q1 q2) == quat_to_matrix(q1) @ quat_to_matrix(q2)``."""
+    product = call(quat_multiply, q1, q2)
+    expected = call(quat_to_matrix, q1) @ call(quat_to_matrix, q2)
+    assert_close(call(quat_to_matrix, product), expected, atol, "matrix of q1 q2")
+
+
+def rotation_angle(qa, qb):
+    """The angle of the turn from orientation qa to qb, in [0, π]."""
+    return float((Rotation.from_quat(qa).inv() * Rotation.from_quat(qb)).magnitude())
+
+
+def check_constant_angular_speed(slerp, q0, q1, steps=8, atol=1e-7):
+    """Equal values of t apart give equal turns, all along the shorter way from q0 to q1."""
+    t = np.linspace(0, 1, steps + 1)
+    path = np.asarray(call(slerp, q0, q1, t), dtype=float)
+    assert path.shape == (steps + 1, 4), f"shape {path.shape}"
+    turns = [rotation_angle(a, b) for a, b in zip(path[:-1], path[1:])]
+    total = rotation_angle(q0, q1)
+    assert_close(turns, np.full(steps, total / steps), atol, "turn per step")
+
+
+def check_shortest_path(slerp, q0, q1, atol=1e-7):
+    """Halfway, the turn from q0 is half the smaller of the two turns joining q0 and q1."""
+    halfway = call(slerp, q0, q1, 0.5)
+    assert_unit_quaternion(halfway, 1e-12)
+    travelled = rotation_angle(q0, halfway)
+    assert abs(travelled - rotation_angle(q0, q1) / 2) <= atol, (
+        f"turned {travelled} by t = 0.5, half the shorter way is {rotation_angle(q0, q1) / 2}"
+    )
+
+
+def check_orbit_keeps_the_distance(orbit_eye, eye, target, yaw, pitch, up, rtol=1e-9):
+    new_eye = np.asarray(call(orbit_eye, eye, target, yaw, pitch, up), dtype=float)
+    before = np.linalg.norm(np.subtract(eye, target))
+    after = np.linalg.norm(new_eye - target)
+    assert abs(after - before) <= rtol * before, f"distance {after}, was {before}"

@@ -39,7 +39,7 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
-from matplotlib.patches import Circle, Rectangle
+from matplotlib.patches import Circle, Polygon, Rectangle
 
 from .report import AssignmentResult, CaseResult, FunctionResult
 
@@ -184,6 +184,14 @@ def _project(points: np.ndarray) -> np.ndarray:
     return points @ _VIEW.T
 
 
+def _line(ax, xs, ys, marker: str | None = None, **props) -> None:
+    """A Line2D added directly: ``Axes.plot`` parses its arguments at a cost paid per call."""
+    if marker is not None:
+        props.setdefault("linestyle", "none")
+        props["marker"] = marker
+    ax.add_artist(Line2D(np.atleast_1d(xs), np.atleast_1d(ys), **props))
+
+
 def _note(ax, lines: list[str], color: str = "#444444", top: bool = False) -> None:
     """Write short lines into the axes, wrapped to the panel's width."""
     wrapped = []
@@ -196,14 +204,30 @@ def _note(ax, lines: list[str], color: str = "#444444", top: bool = False) -> No
             color=color, va=va, ha="left", zorder=10)
 
 
-def _arrow(ax, start, end, style: dict, head: float = 8.0) -> None:
-    ax.annotate(
-        "", xy=tuple(end), xytext=tuple(start),
-        arrowprops={"arrowstyle": "-|>", "color": style["color"], "lw": style["linewidth"],
-                    "ls": style["linestyle"], "shrinkA": 0, "shrinkB": 0,
-                    "mutation_scale": head},
-        zorder=4,
-    )
+def _arrow(ax, start, end, style: dict, head: float = 0.07) -> None:
+    """A shaft in the given style and a filled head ``head`` panel-widths long.
+
+    Drawn as a line and a triangle in data coordinates (the panels have equal aspect), which is
+    several times cheaper to render than an annotation arrow.
+    """
+    start, end = np.asarray(start, float), np.asarray(end, float)
+    span = abs(np.subtract(*ax.get_xlim()))
+    direction = end - start
+    length = float(np.hypot(*direction))
+    if not np.isfinite(length):
+        return
+    size = min(head * span, 0.6 * length)
+    _line(ax, [start[0], end[0]], [start[1], end[1]], color=style["color"],
+            linestyle=style["linestyle"], linewidth=style["linewidth"], zorder=4,
+            solid_capstyle="butt", dash_capstyle="butt")
+    if length < 1e-12 or size <= 0:
+        return
+    along = direction / length
+    across = np.array([-along[1], along[0]])
+    base = end - size * along
+    ax.add_artist(Polygon(np.array([end, base + 0.4 * size * across,
+                                    base - 0.4 * size * across]),
+                          facecolor=style["color"], zorder=4, linewidth=0))
 
 
 def _clip_to(points: np.ndarray, low: np.ndarray, high: np.ndarray) -> tuple[np.ndarray, bool]:
@@ -215,14 +239,13 @@ def _clip_to(points: np.ndarray, low: np.ndarray, high: np.ndarray) -> tuple[np.
 
 def _scene_3d(ax, radius: float = 1.0, sphere: bool = True) -> None:
     """Faint world axes (labelled) and the silhouette of a sphere of ``radius``."""
-    for k, label in enumerate("XYZ"):
+    for k in range(3):
         tip = np.zeros(3)
         tip[k] = 1.25 * radius
         x, y = _project(np.array([-tip, tip])).T
-        ax.plot(x, y, **FAINT, zorder=0)
-        ax.text(x[1], y[1], label, fontsize=_FONT - 1, color="#b0b0b0", zorder=0)
+        _line(ax, x, y, **FAINT, zorder=0)
     if sphere:
-        ax.plot(radius * np.cos(_CIRCLE), radius * np.sin(_CIRCLE), **FAINT, zorder=0)
+        _line(ax, radius * np.cos(_CIRCLE), radius * np.sin(_CIRCLE), **FAINT, zorder=0)
     lim = 1.45 * radius
     ax.set_xlim(-lim, lim)
     ax.set_ylim(-lim, lim)
@@ -237,22 +260,30 @@ def _vector_3d(ax, vector: np.ndarray, style: dict, label: str | None = None,
     length = float(np.linalg.norm(vector))
     shown = vector if length <= limit else vector * (limit / length)
     start, end = _project(np.array([origin, origin + shown]))
-    _arrow(ax, start, end, style, head=7.0)
+    _arrow(ax, start, end, style)
     if label:
         ax.text(*(end + 0.06 * (end - start)), label, fontsize=_FONT, color=style["color"],
                 ha="center", va="center")
     return length <= limit
 
 
-def _triad(ax, matrix: np.ndarray, style: dict, labels: str = "xyz") -> list[str]:
-    """The columns of ``matrix`` as three arrows; returns notes on what could not be shown."""
+def _triad(ax, matrix: np.ndarray, style: dict, labels=("x", "y", "z"),
+           beside: np.ndarray | None = None) -> list[str]:
+    """The columns of ``matrix`` as three labelled arrows; notes on what could not be shown.
+
+    A column that lies on the same column of ``beside`` (the expected triad) is left unlabelled:
+    its label would only cover the other one.
+    """
     notes = []
     for k in range(3):
         column = matrix[:, k]
         if _has_nan(column):
             notes.append(f"column {k} has NaN")
             continue
-        if not _vector_3d(ax, column, style, labels[k]):
+        label = labels[k]
+        if beside is not None and np.linalg.norm(column - beside[:, k]) < 0.1:
+            label = None
+        if not _vector_3d(ax, column, style, label):
             notes.append(f"column {k} is longer than shown")
     return notes
 
@@ -307,9 +338,9 @@ def _draw_outcode(ax, case: CaseResult) -> list[str]:
     x_low, x_high = ax.get_xlim()
     y_low, y_high = ax.get_ylim()
     for x in (xmin, xmax):
-        ax.plot([x, x], [y_low, y_high], **INPUT, zorder=1)
+        _line(ax, [x, x], [y_low, y_high], **INPUT, zorder=1)
     for y in (ymin, ymax):
-        ax.plot([x_low, x_high], [y, y], **INPUT, zorder=1)
+        _line(ax, [x_low, x_high], [y, y], **INPUT, zorder=1)
 
     def region(code: int):
         if code & 12 == 12 or code & 3 == 3:
@@ -343,7 +374,7 @@ def _draw_outcode(ax, case: CaseResult) -> list[str]:
                                alpha=0.22, hatch=hatch, edgecolor=style["color"],
                                linewidth=0, zorder=1))
     if not _has_nan(point):
-        ax.plot(*np.clip(point, clamp_low, clamp_high), "o", color="black", markersize=4,
+        _line(ax, *np.clip(point, clamp_low, clamp_high), "o", color="black", markersize=4,
                 zorder=5)
     if problem:
         notes.append(problem)
@@ -383,10 +414,11 @@ def _draw_clip_line(ax, case: CaseResult) -> list[str]:
         if moved:
             notes.append(f"{what} reaches off the chart")
         if np.allclose(segment[0], segment[1]):
-            ax.plot(*segment[0], "o", color=style["color"], markersize=6 if what == "expected" else 4,
+            _line(ax, *segment[0], "o", color=style["color"],
+                  markersize=6 if what == "expected" else 4,
                     zorder=4)
         else:
-            _arrow(ax, segment[0], segment[1], style, head=10.0)
+            _arrow(ax, segment[0], segment[1], style, head=0.09)
     if problem:
         notes.append(problem)
     return notes
@@ -400,15 +432,17 @@ def _polygon(value: Any) -> np.ndarray:
 
 
 def _draw_polygon(ax, vertices: np.ndarray, style: dict, fill: bool, hatch: str | None,
-                  number: bool) -> None:
+                  number: int) -> None:
+    """Outline (and fill) with an arrow on each edge; the first ``number`` vertices numbered."""
     finite = vertices[~np.isnan(vertices).any(axis=1)]
     if len(finite) == 0:
         return
     closed = np.vstack([finite, finite[:1]])
     if fill and len(finite) >= 3:
-        ax.fill(finite[:, 0], finite[:, 1], facecolor=style["color"], alpha=0.2, hatch=hatch,
-                edgecolor="none", zorder=2)
-    ax.plot(closed[:, 0], closed[:, 1], **style, zorder=3)
+        ax.add_artist(Polygon(finite, facecolor=style["color"], alpha=0.2, hatch=hatch,
+                              edgecolor=style["color"] if hatch else "none", linewidth=0,
+                              zorder=2))
+    _line(ax, closed[:, 0], closed[:, 1], **style, zorder=3)
     edges = np.diff(closed, axis=0)
     middles = closed[:-1] + 0.5 * edges
     lengths = np.linalg.norm(edges, axis=1)
@@ -421,7 +455,7 @@ def _draw_polygon(ax, vertices: np.ndarray, style: dict, fill: bool, hatch: str 
                   scale_units="xy", scale=1, width=0.012, headwidth=4, headlength=4,
                   pivot="middle", zorder=4)
     if number:
-        for index, (x, y) in enumerate(finite[:12]):
+        for index, (x, y) in enumerate(finite[:number]):
             ax.text(x, y, str(index), fontsize=_FONT - 0.5, color=style["color"],
                     ha="left" if style is RETURNED else "right", va="bottom", zorder=5)
 
@@ -433,8 +467,11 @@ def _draw_clip_polygon(ax, case: CaseResult) -> list[str]:
     returned, problem = _returned(case, _polygon)
     low, high = _frame_2d(ax, box, [vertices, expected])
     notes = []
-    _draw_polygon(ax, vertices, INPUT, fill=False, hatch=None, number=False)
-    _draw_polygon(ax, expected, EXPECTED, fill=True, hatch=None, number=True)
+    # Vertex order matters only as orientation, which the edge arrows show; number the vertices
+    # of a failed case (the first few) and only the start of a passed one.
+    number = 1 if case.passed else 8
+    _draw_polygon(ax, vertices, INPUT, fill=False, hatch=None, number=0)
+    _draw_polygon(ax, expected, EXPECTED, fill=True, hatch=None, number=number)
     if len(expected) == 0:
         notes.append("expected: nothing inside ([])")
     if returned is not None:
@@ -445,7 +482,7 @@ def _draw_clip_polygon(ax, case: CaseResult) -> list[str]:
             notes.append("returned has NaN vertices")
         if len(returned) == 0:
             notes.append("returned: nothing inside ([])")
-        _draw_polygon(ax, returned, RETURNED, fill=True, hatch="////", number=True)
+        _draw_polygon(ax, returned, RETURNED, fill=True, hatch="////", number=number)
     if problem:
         notes.append(problem)
     return notes
@@ -497,7 +534,7 @@ def _draw_triads(ax, case: CaseResult) -> list[str]:
     if case.function in ("rotation_x", "rotation_y", "rotation_z"):
         axis = np.eye(3)["xyz".index(case.function[-1])]
         x, y = _project(np.array([-1.3 * axis, 1.3 * axis])).T
-        ax.plot(x, y, **INPUT)
+        _line(ax, x, y, **INPUT)
     elif case.function == "orthonormalize":
         source = _array(case.inputs.get("R"), (3, 3), "R")
         notes += ["input: " + n for n in _triad(ax, source, INPUT)]
@@ -510,7 +547,7 @@ def _draw_triads(ax, case: CaseResult) -> list[str]:
     _triad(ax, expected, EXPECTED, labels)
     returned, problem = _returned(case, to_matrix)
     if returned is not None:
-        notes += ["returned " + n for n in _triad(ax, returned, RETURNED, labels)]
+        notes += ["returned " + n for n in _triad(ax, returned, RETURNED, labels, expected)]
         if case.function in _QUATERNION_ANSWERS:
             notes += _norm_notes(np.asarray(case.returned, float).reshape(1, 4))
         if case.function == "look_at":
@@ -577,7 +614,7 @@ def _draw_vectors(ax, case: CaseResult) -> list[str]:
         if np.linalg.norm(axis) > 1e-12:
             tip = 1.3 * scale * _unit(axis)
             x, y = _project(np.array([-tip, tip])).T
-            ax.plot(x, y, color=INPUT["color"], linestyle="-.", linewidth=1.0)
+            _line(ax, x, y, color=INPUT["color"], linestyle="-.", linewidth=1.0)
         _vector_3d(ax, start, INPUT, "v", limit=1.4 * scale)
         image = lambda value: _array(value, (3,), "value")
     _vector_3d(ax, image(case.expected), EXPECTED, limit=1.4 * scale)
@@ -609,10 +646,10 @@ def _draw_orbit(ax, case: CaseResult) -> list[str]:
         b = np.cross(up, a)
         ring = height * up + np.sqrt(max(1 - height**2, 0.0)) * (
             np.outer(np.cos(_CIRCLE), a) + np.outer(np.sin(_CIRCLE), b))
-        ax.plot(*_project(ring).T, **INPUT)
+        _line(ax, *_project(ring).T, **INPUT)
     _vector_3d(ax, 0.6 * up, INPUT, "up")
-    ax.plot(0, 0, "x", color="black", markersize=5)
-    ax.plot(*_project(old), "o", color=INPUT["color"], markersize=4)
+    _line(ax, 0, 0, "x", color="black", markersize=5)
+    _line(ax, *_project(old), "o", color=INPUT["color"], markersize=4)
     ax.text(*_project(old), " eye", fontsize=_FONT, color=INPUT["color"])
     notes = []
     decode = lambda value: to_scene(_array(value, (3,), "value"))
@@ -628,8 +665,8 @@ def _draw_orbit(ax, case: CaseResult) -> list[str]:
         elif style is RETURNED and abs(length - 1) > 1e-3:
             notes.append(f"returned is {length:.3g}× the distance from target")
         x, y = _project(np.array([np.zeros(3), point])).T
-        ax.plot(x, y, color=style["color"], linestyle=style["linestyle"], linewidth=1.0)
-        ax.plot(x[1], y[1], marker, color=style["color"], markersize=6, zorder=5)
+        _line(ax, x, y, color=style["color"], linestyle=style["linestyle"], linewidth=1.0)
+        _line(ax, x[1], y[1], marker, color=style["color"], markersize=6, zorder=5)
     if returned is not None and _has_nan(returned):
         notes.append("returned has NaN")
     if problem:
@@ -664,7 +701,7 @@ def _draw_arcball_point(ax, case: CaseResult) -> list[str]:
     width, height = _pixel_size(case.inputs)
     pixel = np.array([_scalar(case.inputs.get("x"), "x"), _scalar(case.inputs.get("y"), "y")])
     centre, radius = _viewport(ax, width, height)
-    ax.plot(*pixel, "+", color="black", markersize=8, zorder=5)
+    _line(ax, *pixel, "+", color="black", markersize=8, zorder=5)
     decode = lambda value: _array(value, (3,), "value")
     expected = decode(case.expected)
     returned, problem = _returned(case, decode)
@@ -677,7 +714,7 @@ def _draw_arcball_point(ax, case: CaseResult) -> list[str]:
             notes.append(f"{what} has NaN")
             continue
         place = np.clip(_to_pixels(point, centre, radius), -width, 2 * width)
-        ax.plot(*place, marker, color=style["color"], markersize=7 if marker == "o" else 5,
+        _line(ax, *place, marker, color=style["color"], markersize=7 if marker == "o" else 5,
                 fillstyle="none" if marker == "o" else "full", zorder=4)
         notes.append(f"{what} z = {point[2]:.3g}, |p| = {np.linalg.norm(point):.3g}")
     if problem:
@@ -688,15 +725,15 @@ def _draw_arcball_point(ax, case: CaseResult) -> list[str]:
 def _draw_arcball_quat(ax, case: CaseResult) -> list[str]:
     p0 = _array(case.inputs.get("p0"), (3,), "p0")
     p1 = _array(case.inputs.get("p1"), (3,), "p1")
-    ax.plot(np.cos(_CIRCLE), np.sin(_CIRCLE), **FAINT)
+    _line(ax, np.cos(_CIRCLE), np.sin(_CIRCLE), **FAINT)
     ax.set_xlim(-1.5, 1.5)
     ax.set_ylim(-1.5, 1.5)
     for point, name in ((p0, "p0"), (p1, "p1")):
-        ax.plot(point[0], point[1], "o", color=INPUT["color"], markersize=4)
+        _line(ax, point[0], point[1], "o", color=INPUT["color"], markersize=4)
         ax.text(point[0], point[1], " " + name, fontsize=_FONT, color=INPUT["color"])
     arc = np.array([(1 - s) * p0 + s * p1 for s in np.linspace(0, 1, 21)])
     arc /= np.linalg.norm(arc, axis=1, keepdims=True)
-    ax.plot(arc[:, 0], arc[:, 1], **INPUT)
+    _line(ax, arc[:, 0], arc[:, 1], **INPUT)
     decode = lambda value: _quat_matrix(_array(value, (4,), "value")) @ p0
     notes = ["seen from +z; hollow: behind the ball; image of p0 under q"]
     expected = decode(case.expected)
@@ -705,8 +742,8 @@ def _draw_arcball_quat(ax, case: CaseResult) -> list[str]:
         if point is None or _has_nan(point):
             continue
         shown = np.clip(point[:2], -1.45, 1.45)
-        _arrow(ax, p0[:2], shown, style, head=7.0)
-        ax.plot(*shown, "o", color=style["color"], markersize=5,
+        _arrow(ax, p0[:2], shown, style)
+        _line(ax, *shown, "o", color=style["color"], markersize=5,
                 fillstyle="full" if point[2] >= 0 else "none", zorder=5)
     if returned is not None and _has_nan(returned):
         notes.append("returned has NaN")
@@ -724,23 +761,25 @@ def _draw_arcball_update(ax, case: CaseResult) -> list[str]:
     decode = lambda value: _quat_matrix(_array(value, (4,), "value"))
     notes = ["orientation seen from +z (the viewer)"]
 
-    def triad(matrix: np.ndarray, style: dict) -> None:
+    def triad(matrix: np.ndarray, style: dict, beside: np.ndarray | None = None) -> None:
         for k, label in enumerate("xyz"):
             column = matrix[:, k]
             if _has_nan(column):
                 continue
             tip = _to_pixels(np.clip(0.8 * column, -1.5, 1.5), centre, radius)
-            _arrow(ax, centre, tip, style, head=6.0)
-            ax.text(*tip, label, fontsize=_FONT, color=style["color"])
+            _arrow(ax, centre, tip, style, head=0.05)
+            if beside is None or np.linalg.norm(column - beside[:, k]) >= 0.1:
+                ax.text(*tip, label, fontsize=_FONT, color=style["color"])
 
     try:
         triad(decode(case.inputs.get("q_down")), INPUT)
     except _Undrawable as problem:
         notes.append(f"q_down: {problem}")
-    triad(decode(case.expected), EXPECTED)
+    expected = decode(case.expected)
+    triad(expected, EXPECTED)
     returned, problem = _returned(case, decode)
     if returned is not None:
-        triad(returned, RETURNED)
+        triad(returned, RETURNED, beside=expected)
         if _has_nan(returned):
             notes.append("returned has NaN")
     if problem:
@@ -868,8 +907,6 @@ def _draw_interpolation(fig, function_result: FunctionResult, selected: list[Cas
     sphere = _panel(fig, boxes[0])
     angle = _panel(fig, boxes[1], ticks=True)
     _scene_3d(sphere)
-    angle.set_xlabel("t", fontsize=_FONT, labelpad=1)
-    angle.set_ylabel("angle from q0 (°)", fontsize=_FONT, labelpad=1)
     names = []
     top = 10.0
     for index, path in enumerate(paths):
@@ -877,7 +914,7 @@ def _draw_interpolation(fig, function_result: FunctionResult, selected: list[Cas
         fade = 1.0 if index == 0 or path.failed else 0.45
         vector = _reference_vector(path)
         ends = _project(np.array([_quat_matrix(_unit(q)) @ vector for q in (path.q0, path.q1)]))
-        sphere.plot(*ends.T, "o", color=INPUT["color"], markersize=3)
+        _line(sphere, *ends.T, "o", color=INPUT["color"], markersize=3)
         for quats, style, marker in ((expected, EXPECTED, "o"), (returned, RETURNED, "x")):
             finite = ~np.isnan(quats).any(axis=1)
             if not finite.any():
@@ -885,21 +922,25 @@ def _draw_interpolation(fig, function_result: FunctionResult, selected: list[Cas
             norms = np.linalg.norm(quats[finite], axis=1)
             unit = quats[finite] / np.where(norms > 0, norms, 1.0)[:, None]
             trace = np.array([_quat_matrix(q) @ vector for q in unit])
-            sphere.plot(*_project(trace).T, marker=marker, markersize=3, alpha=fade, **style)
+            _line(sphere, *_project(trace).T, marker, markersize=3, alpha=fade, **style)
             degrees = _angle_from(path.q0, quats[finite])
-            angle.plot(t[finite], degrees, marker=marker, markersize=3, alpha=fade, **style)
+            _line(angle, t[finite], degrees, marker, markersize=3, alpha=fade, **style)
             top = max(top, float(np.nanmax(degrees, initial=0.0)))
         # The straight line of constant angular speed from q0 to q1 the short way.
         full = float(_angle_from(path.q0, path.q1[None, :])[0])
-        angle.plot([0, 1], [0, full], **FAINT, zorder=0)
+        _line(angle, [0, 1], [0, full], **FAINT, zorder=0)
         names.append(("failed: " if path.failed else "passed: ") + ", ".join(path.labels[:3])
                      + (" …" if len(path.labels) > 3 else ""))
         problems += path.problems
-    sphere.set_title("path of one axis on the sphere", fontsize=_FONT + 0.5, pad=2)
-    angle.set_title("angle from q0 against t", fontsize=_FONT + 0.5, pad=2)
+    sphere.set_title("path of one axis on the sphere", fontsize=_FONT + 0.5, pad=2, y=1.0)
+    angle.set_title("angle from q0 (degrees) against t", fontsize=_FONT + 0.5, pad=2, y=1.0)
     all_t = np.concatenate([np.concatenate(p.t) for p in paths]) if paths else np.array([0.0, 1.0])
-    angle.set_xlim(min(0.0, float(np.nanmin(all_t))) - 0.05, max(1.0, float(np.nanmax(all_t))) + 0.05)
+    t_low, t_high = min(0.0, float(np.nanmin(all_t))), max(1.0, float(np.nanmax(all_t)))
+    angle.set_xlim(t_low - 0.05, t_high + 0.05)
     angle.set_ylim(0, min(top, 360.0) * 1.08)
+    # Fixed ticks: the automatic locator and its labels would cost more than the whole panel.
+    angle.set_xticks(sorted({t_low, 0.5, t_high}))
+    angle.set_yticks([0, round(min(top, 360.0))])
     _note(sphere, names + problems[:3], top=False)
     return []
 
@@ -919,10 +960,7 @@ def _panel(fig, box: list[float], ticks: bool = False):
         ax.tick_params(labelsize=_FONT - 1, length=2, pad=1)
     else:
         ax.set_aspect("equal", adjustable="box")
-        ax.set_xticks([])
-        ax.set_yticks([])
-        for spine in ax.spines.values():
-            spine.set_color("#cccccc")
+        ax.set_axis_off()
     return ax
 
 
@@ -936,7 +974,7 @@ def _case_title(case: CaseResult) -> str:
 
 def _draw_case(fig, box: list[float], case: CaseResult) -> None:
     ax = _panel(fig, box)
-    ax.set_title(_case_title(case), fontsize=_FONT + 0.5, pad=2,
+    ax.set_title(_case_title(case), fontsize=_FONT + 0.5, pad=2, y=1.0,
                  color="#333333" if case.passed else "#b22222")
     drawer = _CASE_DRAWERS.get(case.function, _draw_values)
     try:
@@ -954,7 +992,7 @@ def _draw_text_cases(fig, box: list[float], cases: list[CaseResult]) -> None:
     ax.set_xlim(0, 1)
     ax.set_ylim(0, 1)
     failed = sum(not c.passed for c in cases)
-    ax.set_title(f"bad input: {failed} of {len(cases)} failed", fontsize=_FONT + 0.5, pad=2,
+    ax.set_title(f"bad input: {failed} of {len(cases)} failed", fontsize=_FONT + 0.5, pad=2, y=1.0,
                  color="#b22222" if failed else "#333333")
     lines = []
     for case in sorted(cases, key=lambda c: c.passed)[:5]:
@@ -1030,12 +1068,19 @@ def _figure(function_result: FunctionResult, cases: list[CaseResult]) -> Figure:
             _draw_case(fig, box, case)
     if show_text:
         _draw_text_cases(fig, boxes[-1], bad_input)
-    fig.legend(handles=[Line2D([], [], label="expected", **EXPECTED),
-                        Line2D([], [], label="returned", **RETURNED),
-                        Line2D([], [], label="input", **INPUT)],
-               loc="lower center", ncol=3, fontsize=_FONT, frameon=False,
-               bbox_to_anchor=(0.5, 0.0), handlelength=2.5)
+    _key(fig)
     return fig
+
+
+def _key(fig: Figure) -> None:
+    """The figure's legend, laid out by hand: a full legend costs a third of the drawing time."""
+    inch = 1.0 / fig.get_figwidth()
+    x = 0.5 - 1.55 * inch
+    for name, style in (("expected", EXPECTED), ("returned", RETURNED), ("input", INPUT)):
+        fig.add_artist(Line2D([x, x + 0.35 * inch], [0.045, 0.045], transform=fig.transFigure,
+                              **style))
+        fig.text(x + 0.42 * inch, 0.045, name, fontsize=_FONT, va="center", color="#333333")
+        x += 1.1 * inch
 
 
 def png_bytes(fig: Figure) -> bytes:

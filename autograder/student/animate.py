@@ -10,6 +10,7 @@ Examples
 >>> from autograder.student.animate import orientation_frames
 >>> keys = [[0, 0, 0, 1], [0, 0.7071068, 0, 0.7071068]]
 >>> frames = orientation_frames(slerp, keys, count=5)           # doctest: +SKIP
+>>> frames = orientation_frames(slerp(keys[0], keys[1], np.linspace(0, 1, 5)))  # doctest: +SKIP
 >>> frames                                                      # doctest: +SKIP
 """
 
@@ -107,22 +108,29 @@ def matrix_frames(matrices, titles=None, width: int = 160, height: int = 160,
     return frames
 
 
-def orientation_frames(slerp: Callable, keys, count: int = 8, quat_to_matrix: Callable | None = None,
+def orientation_frames(source, keys=None, count: int = 8, quat_to_matrix: Callable | None = None,
                        width: int = 160, height: int = 160, title: str | None = None) -> Frames:
-    """Frames of the model moving through keyframe orientations, interpolated by ``slerp``.
+    """Frames of the model at a sequence of orientations, rendered off-screen.
+
+    Two ways to call it:
+
+    * ``orientation_frames(path)`` with ``path`` an (n, 4) array of quaternions (for example the
+      rows your ``slerp`` returned for an array of ``t``): one frame per row;
+    * ``orientation_frames(slerp, keys, count=8)`` with a function ``slerp(q0, q1, t) -> (4,)``
+      for a scalar ``t`` and two or more key orientations: ``count`` frames from each key to the
+      next, ends included (a shared key is drawn once).
 
     Parameters
     ----------
-    slerp : callable
-        ``slerp(q0, q1, t) -> (4,)`` for a scalar ``t`` (the student's, or nlerp, or squad wrapped
-        to that signature); called once per frame and key pair.
-    keys : sequence of (4,) array_like
-        Two or more orientations ``[x, y, z, w]``; the motion goes from each key to the next.
+    source : (n, 4) array_like or callable
+        The orientations ``[x, y, z, w]``, or the interpolation function.
+    keys : sequence of (4,) array_like, optional
+        The key orientations, when ``source`` is a function.
     count : int
-        Frames per key pair, ends included (the shared key is drawn once).
+        Frames per key pair, when ``source`` is a function.
     quat_to_matrix : callable, optional
-        Turns each interpolated quaternion into the matrix that draws it; by default the kit's
-        own formula for unit quaternions (so that only ``slerp`` is being looked at).
+        Turns each quaternion into the matrix that draws it; by default the kit's own formula for
+        unit quaternions (so that only the interpolation is being looked at).
     width, height : int
         Size of each frame in pixels.
     title : str, optional
@@ -130,40 +138,72 @@ def orientation_frames(slerp: Callable, keys, count: int = 8, quat_to_matrix: Ca
     Returns
     -------
     Frames
-        States are the quaternions ``slerp`` returned; a call that raised or returned something
-        unusable gives an error frame and is listed in ``errors``.
+        ``states`` are the quaternions drawn; a call that raised or returned something unusable
+        gives an error frame and is listed in ``errors``.
     """
-    from .render import Canvas, draw_message, draw_turned_model
+    if callable(source):
+        samples = _interpolated(source, keys, count)
+        default_title = f"{getattr(source, '__name__', 'slerp')} through {len(keys)} keys"
+    else:
+        if keys is not None:
+            raise TypeError("keys go with an interpolation function, not with a path of "
+                            "quaternions")
+        path = np.asarray(source, dtype=float)
+        if path.ndim != 2 or path.shape[1] != 4:
+            raise ValueError(f"a path of quaternions has shape (n, 4), not {path.shape}")
+        samples = [(f"frame {i}", q, None) for i, q in enumerate(path)]
+        default_title = f"{len(path)} orientations"
+    return _frames_of(samples, quat_to_matrix or _unit_quat_matrix, width, height,
+                      default_title if title is None else title)
 
-    keys = [np.asarray(k, dtype=float) for k in keys]
-    if len(keys) < 2:
+
+def _interpolated(slerp: Callable, keys, count: int) -> list:
+    """``(title, q or None, error or None)`` for each frame of an interpolation between keys."""
+    if keys is None or len(keys) < 2:
         raise ValueError("keys must hold at least two orientations")
     if count < 2:
         raise ValueError("count must be at least 2 (the two ends)")
-    to_matrix = quat_to_matrix or _unit_quat_matrix
-    name = getattr(slerp, "__name__", "slerp")
-    frames = Frames(title=title if title is not None else f"{name} through {len(keys)} keys")
-    canvas = None if grading() else Canvas(width, height)
+    keys = [np.asarray(k, dtype=float) for k in keys]
+    samples = []
     for piece, (q0, q1) in enumerate(zip(keys, keys[1:])):
         for step, t in enumerate(np.linspace(0.0, 1.0, count)):
             if piece > 0 and step == 0:
                 continue
-            frames.titles.append(f"key {piece}→{piece + 1}, t = {t:.2f}")
+            label = f"key {piece}→{piece + 1}, t = {t:.2f}"
             try:
-                q = _numbers(slerp(q0.copy(), q1.copy(), float(t)), (4,), slerp)
+                samples.append((label, _numbers(slerp(q0.copy(), q1.copy(), float(t)), (4,),
+                                                slerp), None))
+            except ValueError as exc:
+                samples.append((label, None, str(exc)))
+            except Exception as exc:  # the student's code
+                samples.append((label, None, _describe_error(slerp, exc)))
+    return samples
+
+
+def _frames_of(samples, to_matrix: Callable, width: int, height: int, title: str) -> Frames:
+    from .render import Canvas, draw_message, draw_turned_model
+
+    frames = Frames(title=title)
+    canvas = None if grading() else Canvas(width, height)
+    for label, q, problem in samples:
+        frames.titles.append(label)
+        matrix = None
+        if problem is None:
+            try:
                 matrix = matrix_of(to_matrix, q)
-            except Exception as exc:  # the student's code, or an unusable answer
-                message = str(exc) if isinstance(exc, ValueError) else _describe_error(slerp, exc)
-                frames.errors.append(message)
-                frames.states.append([float("nan")] * 4)
-                if canvas is not None:
-                    draw_message(canvas, message)
-                    frames.images.append(canvas.png())
-                continue
-            frames.states.append(q.tolist())
-            if canvas is not None:
+            except ValueError as exc:
+                problem = str(exc)
+        if problem is not None:
+            frames.errors.append(problem)
+            frames.states.append([float("nan")] * 4)
+        else:
+            frames.states.append(np.asarray(q, dtype=float).tolist())
+        if canvas is not None:
+            if matrix is None:
+                draw_message(canvas, problem)
+            else:
                 draw_turned_model(canvas, matrix, ball=False)
-                frames.images.append(canvas.png())
+            frames.images.append(canvas.png())
     return frames
 
 

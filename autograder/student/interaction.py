@@ -176,11 +176,11 @@ def matrix_of(quat_to_matrix: Callable, q) -> np.ndarray:
 class OrbitState(DragState):
     """The orbiting camera: a drag turns the eye about the target through ``orbit_eye``.
 
-    A drag from ``start`` to ``current`` asks for ``yaw = -(current_x - start_x) * k`` and
-    ``pitch = -(current_y - start_y) * k`` with ``k = radians_per_pixel``, applied to the eye at
-    mouse-down: ``eye = orbit_eye(eye_down, target, yaw, pitch, up)``. The signs make the scene
-    follow the mouse (drag right: the model turns to the right; drag down: its top comes towards
-    you), as in a modelling program.
+    A drag from ``start`` to ``current`` asks for ``yaw = (current_x - start_x) * k`` and
+    ``pitch = (current_y - start_y) * k`` with ``k = radians_per_pixel``, applied to the eye at
+    mouse-down: ``eye = orbit_eye(eye_down, target, yaw, pitch, up)``. The signs make the camera
+    follow the mouse: a drag to the right swings the eye to its right round the target (so the
+    model turns to the left), and a drag up raises the eye (so the model's top tilts into view).
 
     Parameters
     ----------
@@ -208,7 +208,7 @@ class OrbitState(DragState):
     def drag_angles(self, start, current) -> tuple[float, float]:
         """``(yaw, pitch)`` in radians for a drag from ``start`` to ``current`` (pixels)."""
         (x0, y0), (x1, y1) = _pixel(start), _pixel(current)
-        return -(x1 - x0) * self.radians_per_pixel, -(y1 - y0) * self.radians_per_pixel
+        return (x1 - x0) * self.radians_per_pixel, (y1 - y0) * self.radians_per_pixel
 
     def _at_press(self) -> None:
         self.eye_down = self.eye.copy()

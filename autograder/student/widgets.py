@@ -288,7 +288,8 @@ class CameraViewer(_DragWidget):
     """A camera orbiting a small house: dragging turns the eye about the target.
 
     A horizontal drag asks ``orbit_eye`` for a yaw and a vertical drag for a pitch (see
-    :meth:`drag_angles`), from the eye at mouse-down; the picture is drawn through
+    :meth:`drag_angles`), from the eye at mouse-down; the camera follows the mouse, so a drag to
+    the right turns the model to the left. The picture is drawn through
     ``look_at(eye, target, up)``.
 
     Parameters
@@ -341,7 +342,8 @@ class CameraViewer(_DragWidget):
     def drag_angles(self, start, current) -> tuple[float, float]:
         """``(yaw, pitch)`` in radians that a drag from ``start`` to ``current`` asks for.
 
-        ``yaw = -(x1 - x0) * radians_per_pixel`` and ``pitch = -(y1 - y0) * radians_per_pixel``.
+        ``yaw = (x1 - x0) * radians_per_pixel`` and ``pitch = (y1 - y0) * radians_per_pixel``: the
+        camera follows the mouse (drag right, the eye swings to its right; drag up, it rises).
         """
         return self._machine.drag_angles(start, current)
 

@@ -78,17 +78,20 @@ def _submission_rows(gb, assignment: str, student: str):
         return gb.find_submission(assignment, student)
     except MissingEntry:
         pass
-    submission = SubmittedAssignment(assignment=gb.find_assignment(assignment), student=student_row)
-    for notebook in submission.assignment.notebooks:
-        submitted = SubmittedNotebook(notebook=notebook, assignment=submission)
-        for cell in notebook.grade_cells:
-            Grade(cell_id=cell.id, notebook=submitted)
-        for cell in notebook.solution_cells:
-            Comment(cell_id=cell.id, notebook=submitted)
-        for cell in notebook.task_cells:
-            Comment(cell_id=cell.id, notebook=submitted)
-            Grade(cell_id=cell.id, notebook=submitted)
-    gb.db.add(submission)
+    with gb.db.no_autoflush:
+        submission = SubmittedAssignment(assignment=gb.find_assignment(assignment),
+                                         student=student_row)
+        for notebook in submission.assignment.notebooks:
+            submitted = SubmittedNotebook(notebook=notebook, assignment=submission)
+            for cell in notebook.grade_cells:
+                Grade(cell=cell, notebook=submitted)
+            for cell in notebook.solution_cells:
+                Comment(cell=cell, notebook=submitted)
+            for cell in notebook.task_cells:
+                Comment(cell=cell, notebook=submitted)
+                Grade(cell=cell, notebook=submitted)
+        gb.db.add(submission)
+    gb.db.flush()
     return submission
 
 

@@ -15,7 +15,9 @@ nbgrader itself as the steps run.
 
 from __future__ import annotations
 
+import os
 import shutil
+import sys
 from pathlib import Path
 
 from . import ASSIGNMENTS
@@ -109,6 +111,15 @@ def register_assignments(root: Path, course_id: str = COURSE_ID) -> None:
     """
     from nbgrader.api import Gradebook
 
+    # nbgrader runs the ``alembic`` script of its own environment, found on PATH.
+    os.environ["PATH"] = tool_path()
     with Gradebook(f"sqlite:///{Path(root) / 'gradebook.db'}", course_id=course_id) as gradebook:
         for assignment in ASSIGNMENTS:
             gradebook.update_or_create_assignment(assignment)
+
+
+def tool_path() -> str:
+    """``PATH`` with this Python's script folder first, where ``nbgrader`` and ``alembic`` live."""
+    scripts = str(Path(sys.executable).parent)
+    path = os.environ.get("PATH", "")
+    return path if path.split(os.pathsep)[0] == scripts else os.pathsep.join([scripts, path])

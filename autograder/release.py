@@ -19,6 +19,7 @@ ClearHiddenTests), and the package holds only the modules of
 
 from __future__ import annotations
 
+import os
 import shutil
 import subprocess
 import sys
@@ -26,7 +27,7 @@ import tempfile
 from pathlib import Path
 
 from . import ASSIGNMENTS
-from .course import make_course
+from .course import make_course, tool_path
 from .student_files import copy_student_package
 
 DISTRIBUTION = "rotations-course-student"
@@ -121,6 +122,7 @@ def generate_release(course: Path) -> None:
         completed = subprocess.run(
             [sys.executable, "-m", "nbgrader", "generate_assignment", assignment, "--force"],
             cwd=course,
+            env={**os.environ, "PATH": tool_path()},
             capture_output=True,
             text=True,
         )

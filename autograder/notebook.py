@@ -269,6 +269,7 @@ def _one_line(text) -> str:
 
 # -- IPython syntax ------------------------------------------------------------------------------
 
+_ASSIGNED_ESCAPE = re.compile(r"=\s*[!%]")
 _MAGIC_CALL = re.compile(r"get_ipython\(\)\.(run_line_magic|run_cell_magic|system|getoutput)\(")
 
 
@@ -306,13 +307,13 @@ def plain_python(source: str, label: str) -> tuple[str, list[str]]:
     except Exception:  # IPython's tokenizer gives up on some broken code: leave it to Python
         return source, notes
     if not _MAGIC_CALL.search(translated):
-        return (source if translated == source else translated), notes
+        return source, notes
     return _line_magics(translated, source, label, notes)
 
 
 def _may_hold_magics(source: str) -> bool:
     return any(line.lstrip().startswith(("%", "!")) or line.rstrip().endswith("?")
-               for line in source.splitlines())
+               or _ASSIGNED_ESCAPE.search(line) for line in source.splitlines())
 
 
 def _cell_magic(source: str, label: str, notes: list[str]) -> tuple[str, list[str]]:

@@ -354,6 +354,7 @@ class _State:
     def _drain(self, fd: int, until_eof: bool = False) -> bool:
         """Read what the child printed; ``False`` at end of file."""
         deadline = time.monotonic() + 0.5
+        budget = 8 << 20  # then back to the watchdog, however fast the child prints
         while True:
             try:
                 chunk = os.read(fd, 1 << 16)
@@ -367,7 +368,8 @@ class _State:
             if not chunk:
                 return False
             self.output.add(chunk)
-            if not until_eof and len(chunk) < (1 << 16):
+            budget -= len(chunk)
+            if not until_eof and (len(chunk) < (1 << 16) or budget <= 0):
                 return True
 
     def _stop(self, proc: subprocess.Popen, backend: Backend) -> None:

@@ -1,0 +1,128 @@
+"""Which misconception a function's answers match, if any — judged on values alone.
+
+The grader runs the misconception models (:mod:`autograder.misconceptions`) in its own process;
+the student-side check reads their precomputed answers. Either way this module sees only values:
+per case, the comparison kind and tolerance, the student's answer, the reference's answer and
+each model's answer.
+
+A model matches when
+
+- it explains every case the student fails: there the student's answer is the model's (or the
+  model is :data:`~autograder.compare.UNPREDICTABLE` there, failing in a way rounding decides),
+  and the model's answer is itself wrong;
+- it does not contradict a case the student passes: there the model is right too (or
+  unpredictable).
+
+A student on full credit gets no diagnosis; a student whose wrong answers no model gives gets
+none either (a random wrong answer is not a misconception). Among several matches the one that
+explains the most failures with definite answers wins, then the contract's order of ids.
+
+This module ships to students: NumPy and the standard library only, plus :mod:`.compare`.
+
+Examples
+--------
+>>> from autograder.compare import Raised
+>>> diagnose(["scalar", "scalar"], [{}, {}], [2.0, 57.29577951308232],
+...          [2.0, 1.0], {"degrees": [2.0, 57.29577951308232]})
+'degrees'
+"""
+
+from __future__ import annotations
+
+from typing import Any, Sequence
+
+from .compare import UNPREDICTABLE, Raised, compare, same
+
+__all__ = ["diagnose", "matches", "ORDER"]
+
+#: The contract's ids in its order: the tie-break among equally good matches.
+ORDER = (
+    "outcode-bit-order", "top-bottom-swapped", "boundary-outside", "endpoints-swapped",
+    "sh-case-missing", "degrees", "inverse-rotation", "axis-order-reversed", "gimbal-unhandled",
+    "scalar-first", "full-angle", "multiply-order", "not-normalized", "trace-only", "single-arc",
+    "y-not-flipped", "long-path", "lerp-not-slerp", "no-small-angle-guard",
+)
+
+
+def _is_unpredictable(value: Any) -> bool:
+    return isinstance(value, str) and value == UNPREDICTABLE
+
+
+def _passes(kind: str, reference: Any, answer: Any, tolerance: dict) -> bool:
+    return compare(kind, reference, answer, **tolerance).ok
+
+
+def _agrees(kind: str, model: Any, answer: Any, tolerance: dict) -> bool:
+    if kind == "raises":
+        return isinstance(model, Raised) and isinstance(answer, Raised) and model.name == answer.name
+    return same(kind, model, answer, **tolerance)
+
+
+def matches(case_kinds: Sequence[str], tolerances: Sequence[dict], student: Sequence[Any],
+            reference: Sequence[Any], model: Sequence[Any]) -> int | None:
+    """How many failed cases ``model`` explains with definite answers, or ``None`` if it doesn't fit.
+
+    Parameters are per case, as for :func:`diagnose`, with one model's answers.
+    """
+    definite = 0
+    for kind, tolerance, answer, expected, predicted in zip(case_kinds, tolerances, student,
+                                                           reference, model):
+        student_passes = _passes(kind, expected, answer, tolerance)
+        if _is_unpredictable(predicted):
+            continue
+        model_passes = _passes(kind, expected, predicted, tolerance)
+        if student_passes:
+            if not model_passes:
+                return None  # the misconception would have failed here, the student did not
+            continue
+        if model_passes or not _agrees(kind, predicted, answer, tolerance):
+            return None
+        definite += 1
+    return definite
+
+
+def _base_id(key: str) -> str:
+    return key.split(":", 1)[0]
+
+
+def diagnose(case_kinds: Sequence[str], tolerances: Sequence[dict],
+             student_outcomes: Sequence[Any], reference_values: Sequence[Any],
+             model_values: dict[str, Sequence[Any]]) -> str | None:
+    """The misconception id that the student's answers on one function match, or ``None``.
+
+    Parameters
+    ----------
+    case_kinds : sequence of str
+        Per case, its comparison kind (a key of :data:`autograder.compare.COMPARISONS`).
+    tolerances : sequence of dict
+        Per case, the comparison's options.
+    student_outcomes : sequence
+        Per case, the student's decoded answer; a :class:`~autograder.compare.Raised` where the
+        call raised (a hang or crash can be given as ``Raised("timeout")``, ``Raised("crash")``).
+    reference_values : sequence
+        Per case, the reference's answer (for a ``"raises"`` case, the exception's name).
+    model_values : dict of str to sequence
+        Per model key (a misconception id, or ``"<id>:<variant>"``), its answer on each case
+        (:class:`~autograder.compare.Raised` where it raised, ``UNPREDICTABLE`` where any answer
+        fits it).
+
+    Returns
+    -------
+    str or None
+        A misconception id of the contract; ``None`` on full credit or when no model fits.
+    """
+    if all(_passes(kind, expected, answer, tolerance) for kind, tolerance, answer, expected
+           in zip(case_kinds, tolerances, student_outcomes, reference_values)):
+        return None
+    best: tuple | None = None
+    for key in sorted(model_values):
+        explained = matches(case_kinds, tolerances, student_outcomes, reference_values,
+                            model_values[key])
+        if explained is None:
+            continue
+        identifier = _base_id(key)
+        rank = ORDER.index(identifier) if identifier in ORDER else len(ORDER)
+        candidate = (-explained, rank, key)
+        if best is None or candidate < best:
+            best = candidate
+    return None if best is None else _base_id(best[2])

@@ -1,0 +1,82 @@
+"""Models of the interpolation misconceptions: the long way, lerp's speed, no small-angle guard."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from solutions import slerp as ref
+
+from ..cases.slerp import COINCIDENT_DOT
+from ..compare import UNPREDICTABLE
+from . import checked_by
+
+
+def _units(q0, q1):
+    q0, q1 = np.asarray(q0, dtype=float), np.asarray(q1, dtype=float)
+    return q0 / np.linalg.norm(q0), q1 / np.linalg.norm(q1)
+
+
+def _coincide(q0, q1) -> bool:
+    q0, q1 = _units(q0, q1)
+    return abs(float(q0 @ q1)) > COINCIDENT_DOT
+
+
+def _lerp(q0, q1, t, *, shorter=True, normalize=True):
+    q0, q1 = _units(q0, q1)
+    if shorter and q0 @ q1 < 0:
+        q1 = -q1
+    t_array = np.asarray(t, dtype=float)
+    rows = np.multiply.outer(1 - t_array, q0) + np.multiply.outer(t_array, q1)
+    if normalize:
+        rows = rows / np.linalg.norm(rows, axis=-1, keepdims=True)
+    return rows
+
+
+def _long_slerp(q0, q1, t):
+    """slerp of q0 and q1 as given: the long way round when q0 · q1 < 0."""
+    q0, q1 = _units(q0, q1)
+    omega = np.arccos(np.clip(q0 @ q1, -1.0, 1.0))
+    t_array = np.asarray(t, dtype=float)
+    return (np.multiply.outer(np.sin((1 - t_array) * omega), q0)
+            + np.multiply.outer(np.sin(t_array * omega), q1)) / np.sin(omega)
+
+
+@checked_by(ref.nlerp)
+def _nlerp_long(q0, q1, t):
+    return _lerp(q0, q1, t, shorter=False)
+
+
+@checked_by(ref.nlerp)
+def _nlerp_unnormalized(q0, q1, t):
+    return _lerp(q0, q1, t, normalize=False)
+
+
+@checked_by(ref.slerp)
+def _slerp_long(q0, q1, t):
+    # Where q0 ≈ ±q1 the long way divides by sin Ω ≈ 0 as well: its answer there is rounding.
+    return UNPREDICTABLE if _coincide(q0, q1) else _long_slerp(q0, q1, t)
+
+
+@checked_by(ref.slerp)
+def _slerp_as_nlerp(q0, q1, t):
+    return _lerp(q0, q1, t)
+
+
+@checked_by(ref.slerp)
+def _slerp_as_lerp(q0, q1, t):
+    return _lerp(q0, q1, t, normalize=False)
+
+
+@checked_by(ref.slerp)
+def _slerp_unguarded(q0, q1, t):
+    return UNPREDICTABLE if _coincide(q0, q1) else ref.slerp(q0, q1, t)
+
+
+def models(function: str) -> dict:
+    """Misconception models of ``function``: key -> callable with its signature."""
+    if function == "nlerp":
+        return {"long-path": _nlerp_long, "not-normalized": _nlerp_unnormalized}
+    if function == "slerp":
+        return {"long-path": _slerp_long, "lerp-not-slerp": _slerp_as_nlerp,
+                "not-normalized": _slerp_as_lerp, "no-small-angle-guard": _slerp_unguarded}
+    return {}

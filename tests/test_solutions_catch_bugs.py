@@ -135,6 +135,13 @@ def clip_polygon_reversed(vertices, window):
     return sutherland_hodgman(vertices, window)[::-1]
 
 
+def clip_polygon_rejecting_when_all_vertices_are_outside(vertices, window):
+    """Trivially rejects when every vertex is outside, though not all beyond the same edge."""
+    if all(clipping.outcode(v, window) for v in vertices):
+        return []
+    return sutherland_hodgman(vertices, window)
+
+
 def clip_polygon_by_clipping_its_edges(vertices, window):
     """Clips each edge as a line and joins the visible pieces: no bridges round window corners."""
     output = []
@@ -405,6 +412,9 @@ CASES = {
     "clip-polygon-concave-without-bridges": (
         oracles.check_clip_polygon, clip_polygon_by_clipping_its_edges, clipping.clip_polygon,
         ([(0.5, 0.5), (-1, 0.4), (-1, -1), (0.4, -1)], WINDOW)),
+    "clip-polygon-covering-the-window-rejected": (
+        oracles.check_clip_polygon, clip_polygon_rejecting_when_all_vertices_are_outside,
+        clipping.clip_polygon, ([(-1, -1), (2, -1), (2, 2), (-1, 2)], WINDOW)),
     "clip-polygon-covering-the-window-without-bridges": (
         oracles.check_clip_polygon, clip_polygon_by_clipping_its_edges, clipping.clip_polygon,
         ([(-1, -1), (2, -1), (2, 2), (-1, 2)], WINDOW)),

@@ -1,0 +1,62 @@
+"""The ``grade`` command: one submission to Gradescope's ``results.json`` (and feedback pages).
+
+``python -m autograder grade --assignment NAME SUBMISSION --results FILE [--html FILE]
+[--seed N] [--figures-dir DIR]``. Exit 0 whenever a result was written, however low the score;
+2 with a one-line message on stderr for an unknown assignment or a path that cannot be read.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+from pathlib import Path
+
+from . import ASSIGNMENTS
+
+__all__ = ["add_arguments", "run"]
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("submission", help="the student's .ipynb or .py file")
+    parser.add_argument("--assignment", required=True, help=f"one of {', '.join(ASSIGNMENTS)}")
+    parser.add_argument("--results", required=True, help="where to write results.json")
+    parser.add_argument("--html", help="also write the feedback page, pictures embedded")
+    parser.add_argument("--seed", type=int, default=None,
+                        help="seed of the hidden random cases (e.g. per student)")
+    parser.add_argument("--figures-dir", help="also save one comparison picture per function")
+
+
+def _error(message: str) -> int:
+    print(f"python -m autograder grade: error: {message}", file=sys.stderr)
+    return 2
+
+
+def run(args: argparse.Namespace) -> int:
+    from .grade import grade_file, to_gradescope
+
+    if args.assignment not in ASSIGNMENTS:
+        return _error(f"unknown assignment {args.assignment!r}; choose one of "
+                      f"{', '.join(ASSIGNMENTS)}")
+    submission = Path(args.submission)
+    if not submission.is_file() or not os.access(submission, os.R_OK):
+        return _error(f"cannot read the submission {str(submission)!r}")
+    result = grade_file(submission, args.assignment, seed=args.seed)
+    results_path = Path(args.results)
+    results_path.parent.mkdir(parents=True, exist_ok=True)
+    results_path.write_text(json.dumps(to_gradescope(result), indent=2, allow_nan=False) + "\n",
+                            encoding="utf-8")
+    images: dict = {}
+    if args.figures_dir or args.html:
+        from .plots import save_figures
+
+        figures_dir = Path(args.figures_dir) if args.figures_dir else results_path.parent
+        images = save_figures(result, figures_dir)
+    if args.html:
+        from .feedback_html import render_page
+
+        html_path = Path(args.html)
+        html_path.parent.mkdir(parents=True, exist_ok=True)
+        html_path.write_text(render_page(result, images), encoding="utf-8")
+    return 0

@@ -1,0 +1,385 @@
+"""``check(func)``: run a function's visible cases in the student's kernel and show the result.
+
+The comparisons are the grader's own (:func:`autograder.compare.compare`), the misconception is
+named the grader's way (:mod:`autograder.diagnose`, against the models' answers precomputed on
+the visible cases), and the picture is the grader's feedback picture
+(:func:`autograder.plots.figure_for`). Only the visible cases are run: the hidden ones are graded
+later, by the grader, and passing here does not mean full marks.
+
+Nothing a student's function does makes ``check`` raise: an exception, a NaN, a wrong shape or a
+hang (past ``time_limit``) is a failed row with a message.
+"""
+
+from __future__ import annotations
+
+import base64
+import copy
+import html
+import math
+import signal
+import threading
+import time
+import warnings
+from dataclasses import dataclass, field
+from typing import Any, Callable
+
+from ._env import grading, in_notebook
+
+__all__ = ["CheckSummary", "check", "VISIBLE_ONLY"]
+
+VISIBLE_ONLY = ("These are the visible cases only; passing them does not mean full marks — "
+                "hidden cases are graded later.")
+
+#: Seconds one call may take before it counts as a hang.
+DEFAULT_TIME_LIMIT = 10.0
+
+
+@dataclass
+class CheckSummary:
+    """What ``check`` found, in short; its repr is one line.
+
+    Attributes
+    ----------
+    function : str
+    passed, total : int
+        Visible cases passed, and run.
+    diagnosis : str or None
+        The misconception id the answers match, if one is recognised.
+    explanation : str or None
+        The diagnosis as a sentence.
+    result : autograder.report.FunctionResult or None
+        The full record (cases, messages), as the pictures read it.
+    note : str
+        Why nothing was run, when nothing was (an unknown name, a value that is not a function).
+    """
+
+    function: str
+    passed: int
+    total: int
+    diagnosis: str | None = None
+    explanation: str | None = None
+    result: Any = field(default=None, repr=False)
+    note: str = ""
+
+    @property
+    def all_passed(self) -> bool:
+        return self.total > 0 and self.passed == self.total
+
+    def __repr__(self) -> str:
+        if self.note:
+            return f"check({self.function}): {self.note}"
+        text = f"check({self.function}): {self.passed}/{self.total} visible cases passed"
+        if self.diagnosis:
+            text += f"; looks like {self.diagnosis}"
+        return text + " (visible cases only; hidden cases are graded later)"
+
+
+class _Hang(Exception):
+    """Raised inside a call that took longer than the time limit."""
+
+
+def _call(function: Callable, args: tuple, kwargs: dict, time_limit: float):
+    """``(returned, raised, seconds)``: the call's answer or the exception it raised."""
+    from ..compare import Raised
+
+    args, kwargs = copy.deepcopy(args), copy.deepcopy(kwargs)   # a function may change its inputs
+    use_alarm = (time_limit and hasattr(signal, "setitimer")
+                 and threading.current_thread() is threading.main_thread())
+    previous = None
+    if use_alarm:
+        def on_alarm(signum, frame):
+            raise _Hang()
+        previous = signal.signal(signal.SIGALRM, on_alarm)
+        signal.setitimer(signal.ITIMER_REAL, time_limit)
+    started = time.perf_counter()
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            returned = function(*args, **kwargs)
+        return returned, None, time.perf_counter() - started
+    except _Hang:
+        return None, Raised("timeout", f"took longer than {time_limit:g} s"), time_limit
+    except Exception as exc:  # the student's code: any exception is a failed row
+        return None, Raised(type(exc).__name__, str(exc)), time.perf_counter() - started
+    finally:
+        if use_alarm:
+            signal.setitimer(signal.ITIMER_REAL, 0)
+            signal.signal(signal.SIGALRM, previous)
+
+
+def _judge(case, returned, raised):
+    """``(status, message, error)`` of one call, from :func:`autograder.compare.compare`."""
+    from ..compare import compare
+
+    if raised is not None and raised.name == "timeout":
+        return "timeout", f"no answer: it {raised.message} (an endless loop?)", None
+    answer = raised if raised is not None else returned
+    reference = case.raises if case.raises is not None else case.expected
+    verdict = compare(case.comparison, reference, answer, **case.tolerance)
+    if verdict.ok:
+        return "pass", "", verdict.error
+    status = "error" if raised is not None and case.raises is None else "fail"
+    return status, verdict.message, verdict.error
+
+
+def _diagnose(function_cases, case_results, answers) -> tuple[str | None, str | None]:
+    """The misconception the answers match and its sentence, or ``(None, None)``.
+
+    The models' answers on the visible cases were precomputed with the data; the matching is
+    :func:`autograder.diagnose.diagnose`, the grader's own.
+    """
+    from ..diagnose import diagnose
+    from ..explain import explain
+
+    if all(result.passed for result in case_results):
+        return None, None
+    cases = function_cases.cases
+    model_keys = sorted({key for case in cases for key in case.models})
+    diagnosis = diagnose(
+        [case.comparison for case in cases],
+        [dict(case.tolerance) for case in cases],
+        [answers[case.case_id] for case in cases],
+        [case.raises if case.raises is not None else case.expected for case in cases],
+        {key: [case.models.get(key) for case in cases] for key in model_keys})
+    if diagnosis is None:
+        return None, None
+    try:
+        return diagnosis, explain(diagnosis)
+    except KeyError:
+        return diagnosis, None
+
+
+def run_visible(func: Callable, name: str, time_limit: float = DEFAULT_TIME_LIMIT):
+    """Run the visible cases of ``name`` on ``func``.
+
+    Returns
+    -------
+    (FunctionResult, dict) or None
+        The record of the cases, and each case's raw answer by case id (a
+        :class:`autograder.compare.Raised` where the call raised or hung); ``None`` when ``name``
+        has no visible cases.
+    """
+    from ..report import CaseResult, FunctionResult
+    from .visible import find
+
+    function_cases = find(name)
+    if function_cases is None:
+        return None
+    results, answers = [], {}
+    for case in function_cases.cases:
+        returned, raised, _ = _call(func, case.args, case.kwargs, time_limit)
+        status, message, error = _judge(case, returned, raised)
+        answers[case.case_id] = raised if raised is not None else returned
+        results.append(CaseResult(
+            case_id=case.case_id, function=name, visible=True, inputs=dict(case.inputs),
+            expected=case.expected, returned=None if raised is not None else returned,
+            status=status, message=message, error=error, raises=case.raises))
+    passed = sum(result.passed for result in results)
+    total = len(results)
+    score = function_cases.points * passed / total if total else 0.0
+    diagnosis, explanation = _diagnose(function_cases, results, answers)
+    return FunctionResult(function=name, points=function_cases.points, score=score,
+                          cases=results, diagnosis=diagnosis, explanation=explanation), answers
+
+
+def _number(value: float) -> str:
+    """A float in at most 4 significant digits, with tiny rounding noise shown as 0."""
+    return "0" if abs(value) < 5e-13 else f"{value:.4g}"
+
+
+def _short(value: Any, limit: int = 60) -> str:
+    """A value as a short line: arrays rounded to 4 digits, long text cut."""
+    import numpy as np
+
+    if value is None:
+        return "None"
+    try:
+        if isinstance(value, np.ndarray) or (
+                isinstance(value, (list, tuple)) and value
+                and all(isinstance(v, (int, float, np.number, list, tuple, np.ndarray))
+                        and not isinstance(v, bool) for v in value)):
+            array = np.asarray(value, dtype=float)
+            text = np.array2string(array, separator=", ", max_line_width=10_000,
+                                   formatter={"float_kind": _number}).replace("\n", "")
+            if isinstance(value, tuple):
+                text = f"({text[1:-1]})" if text.startswith("[") else text
+            return text if len(text) <= limit else text[:limit - 1] + "…"
+    except (TypeError, ValueError):
+        pass
+    if isinstance(value, tuple):
+        text = "(" + ", ".join(_short(v, limit) for v in value) + ")"
+    elif isinstance(value, float):
+        text = _number(value)
+    else:
+        text = repr(value)
+    return text if len(text) <= limit else text[:limit - 1] + "…"
+
+
+def _inputs_text(inputs: dict) -> str:
+    return ", ".join(f"{name}={_short(value, 40)}" for name, value in inputs.items())
+
+
+def _error_text(error) -> str:
+    if error is None or (isinstance(error, float) and math.isnan(error)):
+        return ""
+    return f"{error:.2g}"
+
+
+def _expected_text(case) -> str:
+    return f"raises {case.raises}" if case.raises else _short(case.expected)
+
+
+def _returned_text(case, answer) -> str:
+    from ..compare import Raised
+
+    if isinstance(answer, Raised):
+        if answer.name == "timeout":
+            return "(no answer)"
+        return f"raised {answer.name}"
+    return _short(answer)
+
+
+def _picture(result) -> bytes | None:
+    """The comparison picture as PNG, or ``None`` when there is none (or it could not be drawn)."""
+    try:
+        from ..plots import figure_for, png_bytes
+
+        figure = figure_for(result)
+        return None if figure is None else png_bytes(figure)
+    except Exception as exc:  # a picture is a help; never let it hide the table
+        warnings.warn(f"the comparison picture could not be drawn: {exc}")
+        return None
+
+
+def _html(result, answers, cases_by_id) -> str:
+    passed = sum(case.passed for case in result.cases)
+    total = len(result.cases)
+    colour = "#1a7f37" if passed == total else "#b3261e"
+    rows = []
+    for case in result.cases:
+        source = cases_by_id[case.case_id]
+        mark = "✓" if case.passed else "✗"
+        rows.append(
+            f'<tr class="rotkit-{case.status}" data-case="{html.escape(case.case_id)}">'
+            f"<td><code>{html.escape(source.label)}</code><br>"
+            f'<span style="color:#666">{html.escape(source.about)}</span></td>'
+            f"<td><code>{html.escape(_inputs_text(case.inputs))}</code></td>"
+            f"<td><code>{html.escape(_expected_text(source))}</code></td>"
+            f"<td><code>{html.escape(_returned_text(case, answers[case.case_id]))}</code></td>"
+            f'<td style="color:{"#1a7f37" if case.passed else "#b3261e"};font-weight:bold">'
+            f"{mark} {case.status}</td>"
+            f"<td>{html.escape(_error_text(case.error))}</td>"
+            f"<td>{html.escape(case.message)}</td></tr>")
+    diagnosis = ""
+    if result.diagnosis:
+        diagnosis = (f'<p class="rotkit-diagnosis" data-diagnosis="{html.escape(result.diagnosis)}"'
+                     ' style="border-left:4px solid #b3261e;padding:4px 8px">'
+                     f"<strong>What your answers look like:</strong> "
+                     f"{html.escape(result.explanation or result.diagnosis)}</p>")
+    png = _picture(result)
+    picture = ""
+    if png:
+        picture = ('<img class="rotkit-picture" alt="expected (blue) against returned (orange)" '
+                   f'src="data:image/png;base64,{base64.b64encode(png).decode("ascii")}">')
+    return (
+        f'<div class="rotkit-check" data-function="{html.escape(result.function)}" '
+        f'data-passed="{passed}" data-total="{total}">'
+        f'<p style="font-weight:bold;color:{colour}">check({html.escape(result.function)}): '
+        f"{passed} of {total} visible cases passed</p>"
+        '<table class="rotkit-table" style="font-size:90%">'
+        "<thead><tr><th>case</th><th>inputs</th><th>expected</th><th>returned</th>"
+        "<th>result</th><th>error</th><th>message</th></tr></thead>"
+        f"<tbody>{''.join(rows)}</tbody></table>{diagnosis}{picture}"
+        f'<p class="rotkit-visible-only" style="color:#555"><em>{html.escape(VISIBLE_ONLY)}'
+        "</em></p></div>")
+
+
+def _text(result, answers, cases_by_id) -> str:
+    passed = sum(case.passed for case in result.cases)
+    lines = [f"check({result.function}): {passed} of {len(result.cases)} visible cases passed"]
+    header = ("case", "inputs", "expected", "returned", "result", "error", "message")
+    table = [header]
+    for case in result.cases:
+        source = cases_by_id[case.case_id]
+        table.append((source.label, _inputs_text(case.inputs), _expected_text(source),
+                      _returned_text(case, answers[case.case_id]),
+                      ("ok " if case.passed else "NO ") + case.status, _error_text(case.error),
+                      case.message))
+    widths = [min(40, max(len(row[i]) for row in table)) for i in range(len(header))]
+    for row in table:
+        cells = [cell if len(cell) <= widths[i] or i == len(header) - 1
+                 else cell[:widths[i] - 1] + "…" for i, cell in enumerate(row)]
+        lines.append("  ".join(cell.ljust(widths[i]) for i, cell in enumerate(cells)).rstrip())
+    if result.diagnosis:
+        lines.append(f"What your answers look like: {result.explanation or result.diagnosis}")
+    lines.append(VISIBLE_ONLY)
+    return "\n".join(lines)
+
+
+def _tell(message: str) -> None:
+    if in_notebook():
+        from IPython.display import HTML, display
+
+        display(HTML(f'<p class="rotkit-check-note">{html.escape(message)}</p>'))
+    else:
+        print(message)
+
+
+def check(func: Callable, name: str | None = None, *, time_limit: float = DEFAULT_TIME_LIMIT,
+          show: bool = True) -> CheckSummary | None:
+    """Run the visible cases of one graded function and show a table, a diagnosis and a picture.
+
+    Parameters
+    ----------
+    func : callable
+        The student's function.
+    name : str, optional
+        The contract's name of the function, when ``func`` is called something else; by default
+        ``func.__name__``.
+    time_limit : float
+        Seconds one call may take before it counts as a hang (0 for no limit).
+    show : bool
+        Display the result (HTML in a notebook, a text table elsewhere).
+
+    Returns
+    -------
+    CheckSummary or None
+        Passed and total visible cases and the diagnosis, with the full record in ``result``;
+        ``None`` while grading (``ROTKIT_GRADING=1``), when nothing is run or shown.
+
+    Examples
+    --------
+    >>> check(clip_line)                            # doctest: +SKIP
+    check(clip_line): 3/3 visible cases passed (visible cases only; hidden cases are graded later)
+    """
+    if grading():
+        return None
+    name = name if name is not None else getattr(func, "__name__", type(func).__name__)
+    from .visible import find, known_functions
+
+    if not callable(func):
+        summary = CheckSummary(str(name), 0, 0, note=(
+            f"{_short(func)} is not a function; pass the function itself, e.g. check(clip_line)"))
+    elif name is None or find(name) is None:
+        summary = CheckSummary(str(name), 0, 0, note=(
+            f"there are no visible cases for {name!r}; if the function has been renamed, say "
+            f"which one it is: check(func, name=...), one of {', '.join(known_functions())}"))
+    else:
+        summary = None
+    if summary is not None:
+        if show:
+            _tell(repr(summary))
+        return summary
+    result, answers = run_visible(func, name, time_limit=time_limit)
+    cases_by_id = {case.case_id: case for case in find(name).cases}
+    if show:
+        if in_notebook():
+            from IPython.display import HTML, display
+
+            display(HTML(_html(result, answers, cases_by_id)))
+        else:
+            print(_text(result, answers, cases_by_id))
+    passed = sum(case.passed for case in result.cases)
+    return CheckSummary(name, passed, len(result.cases), result.diagnosis, result.explanation,
+                        result)
+

@@ -350,7 +350,7 @@ def orthonormalize(R):
     for column in R.T:
         # Subtract the parts along the columns already taken: what is left is perpendicular.
         rest = column - sum(np.dot(column, b) * b for b in basis)
-        if np.linalg.norm(rest) <= PARALLEL_TOL * np.linalg.norm(column) or not rest.any():
+        if np.linalg.norm(rest) <= PARALLEL_TOL * np.linalg.norm(column):
             raise ValueError("R must be non-singular: its columns must be linearly independent")
         basis.append(rest / np.linalg.norm(rest))
     x, y, _ = basis

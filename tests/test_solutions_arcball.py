@@ -1,12 +1,14 @@
 """The arcball reference: quaternions against SciPy's Rotation (scalar-last like the kit), half
 turns, tiny angles, antiparallel vectors and the ball's rim."""
 
+import doctest
 import math
 
 import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
+import solutions.arcball
 from solutions.arcball import (
     arcball_point,
     arcball_quat,
@@ -252,3 +254,7 @@ BAD_INPUT = {
 @pytest.mark.parametrize("func, args, argument", BAD_INPUT.values(), ids=BAD_INPUT.keys())
 def test_arcball_bad_input_raises_value_error_naming_the_argument(func, args, argument):
     check_raises_value_error(func, args, argument)
+
+
+def test_arcball_docstring_examples_hold():
+    assert doctest.testmod(solutions.arcball, raise_on_error=True).attempted > 0

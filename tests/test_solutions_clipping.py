@@ -1,9 +1,12 @@
 """The clipping reference: outcodes, Cohen–Sutherland against Liang–Barsky, Sutherland–Hodgman
 against Shapely, exact at the window's edges and corners."""
 
+import doctest
+
 import numpy as np
 import pytest
 
+import solutions.clipping
 from solutions.clipping import BOTTOM, LEFT, RIGHT, TOP, clip_line, clip_polygon, outcode
 from tests.oracles import (
     check_clip_line,
@@ -172,3 +175,7 @@ BAD_INPUT = {
 @pytest.mark.parametrize("func, args, argument", BAD_INPUT.values(), ids=BAD_INPUT.keys())
 def test_clipping_bad_input_raises_value_error_naming_the_argument(func, args, argument):
     check_raises_value_error(func, args, argument)
+
+
+def test_clipping_docstring_examples_hold():
+    assert doctest.testmod(solutions.clipping, raise_on_error=True).attempted > 0

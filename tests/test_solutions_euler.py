@@ -1,11 +1,13 @@
 """The euler reference against SciPy's Rotation in all six orders, at and near gimbal lock, and the
 camera functions (look_at, orbit_eye, orthonormalize)."""
 
+import doctest
 import math
 
 import numpy as np
 import pytest
 
+import solutions.euler
 from solutions.euler import (
     euler_to_matrix,
     is_gimbal_lock,
@@ -223,3 +225,7 @@ def test_return_types_are_float_arrays_and_bool():
     assert matrix_to_euler(np.eye(3)).dtype == float
     assert euler_to_matrix([0, 0, 0]).dtype == float
     assert type(is_gimbal_lock([0, 0, 0])) is bool
+
+
+def test_euler_docstring_examples_hold():
+    assert doctest.testmod(solutions.euler, raise_on_error=True).attempted > 0

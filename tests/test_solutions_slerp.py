@@ -1,11 +1,13 @@
 """The slerp reference against SciPy's Slerp: shorter way, q0 ≈ ±q1, extrapolation, array t."""
 
+import doctest
 import math
 
 import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation, Slerp
 
+import solutions.slerp
 from solutions.slerp import nlerp, slerp
 from tests.oracles import (
     assert_close,
@@ -116,3 +118,7 @@ BAD_INPUT = {
 @pytest.mark.parametrize("func, args, argument", BAD_INPUT.values(), ids=BAD_INPUT.keys())
 def test_slerp_bad_input_raises_value_error_naming_the_argument(func, args, argument):
     check_raises_value_error(func, args, argument)
+
+
+def test_slerp_docstring_examples_hold():
+    assert doctest.testmod(solutions.slerp, raise_on_error=True).attempted > 0

@@ -9,7 +9,8 @@ Protocol
 --------
 The job file (JSON) holds ``cells`` (``index``, ``label``, ``source``), ``calls`` (``case_id``,
 ``function``, ``args`` and ``kwargs`` in the tagged format of ``wire.py``), ``cell_seconds``,
-``call_seconds``, ``value_bytes``, ``sys_path``, ``results`` (the results file) and ``drop_to``
+``call_seconds``, ``value_bytes``, ``strikes`` (timeouts of one function after which its other
+calls are not made), ``sys_path``, ``results`` (the results file) and ``drop_to``
 (``[uid, gid]`` or ``null``). The child appends one JSON line per event to the results file::
 
     {"kind": "ready"}
@@ -202,8 +203,19 @@ class Runner:
         for cell in self.job["cells"]:
             ok, message = self.run_cell(cell)
             self.emit({"kind": "cell", "index": cell["index"], "ok": ok, "message": message})
+        timeouts = {}
+        strikes = int(self.job.get("strikes", 2))
         for call in self.job["calls"]:
-            self.emit(self.run_call(call))
+            name = call["function"]
+            if timeouts.get(name, 0) >= strikes:
+                # A function that keeps timing out must not use up the other functions' time.
+                self.emit({"kind": "call", "case_id": call["case_id"], "status": "timeout",
+                           "message": f"not run: {name} already timed out on {strikes} cases"})
+                continue
+            record = self.run_call(call)
+            if record.get("status") == "timeout":
+                timeouts[name] = timeouts.get(name, 0) + 1
+            self.emit(record)
         self.emit({"kind": "done"})
 
 

@@ -6,7 +6,8 @@ plus a grace period). A child that dies or hangs — signals ignored, clocks pat
 ``os._exit``, a segfault, a resource limit — is killed with everything it started, the item it
 was on is recorded as a crash or a timeout, and a new child runs what is left (without the cell
 that hung or crashed), all within ``Limits.wall_seconds``. A function that crashes or hangs on
-:data:`STRIKES` cases is not called again, so one bad function costs that function only.
+:data:`STRIKES` cases (counting the timeouts the child's own timer catches) is not called again,
+so one bad function costs that function only.
 
 Nothing from the child is trusted: the results file is read with a size cap, each line parsed as
 JSON and validated (unknown case ids and malformed lines are ignored with a note, the first answer
@@ -288,6 +289,7 @@ class _State:
             "cell_seconds": self.limits.cell_seconds,
             "call_seconds": self.limits.call_seconds,
             "value_bytes": self.limits.value_bytes,
+            "strikes": STRIKES,
             "results": spec.results_in_child,
             "sys_path": site_packages(),
             "front_path": [spec.kit_dir_in_child],

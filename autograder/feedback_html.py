@@ -163,13 +163,14 @@ def _shape_of(value: Any) -> str:
     """The shape, said once for the whole value, where it is an array or a rectangular list."""
     if isinstance(value, np.ndarray) and value.ndim >= 1:
         return f"shape {value.shape}"
-    if isinstance(value, (list, tuple)) and value:
+    if isinstance(value, (list, tuple)) and value and not _is_numeric_list(value):
+        # A flat tuple of numbers shows its length plainly; nested ones are worth a shape.
         try:
             array = np.asarray(value, dtype=float)
         except Exception:
             return ""
         kind = "list" if isinstance(value, list) else "tuple"
-        return f"{kind}, shape {array.shape}" if array.ndim >= 1 else ""
+        return f"{kind}, shape {array.shape}" if array.ndim >= 2 else ""
     return ""
 
 

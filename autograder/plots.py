@@ -54,11 +54,11 @@ FAINT = {"color": "#d9d9d9", "linestyle": "-", "linewidth": 0.7}
 MAX_PANELS = 3
 PANEL_WIDTH_IN = 2.2
 FIGURE_HEIGHT_IN = 2.6
-DPI = 80
+DPI = 90
 
 #: Returned coordinates farther than this many scene sizes from the scene are drawn clipped.
 _FAR = 3.0
-_FONT = 6.5
+_FONT = 7.0
 
 
 # --------------------------------------------------------------------------------------------
@@ -318,6 +318,10 @@ def _frame_2d(ax, box: np.ndarray, extra: list[np.ndarray]) -> tuple[np.ndarray,
 # --------------------------------------------------------------------------------------------
 
 
+def _inputs(case: CaseResult) -> dict:
+    return case.inputs if isinstance(case.inputs, dict) else {}
+
+
 def _returned(case: CaseResult, decode: Callable[[Any], Any]) -> tuple[Any, str | None]:
     """Decode the returned value, or say in a few words why there is nothing to draw."""
     if case.status in ("error", "timeout", "crash", "missing") and case.returned is None:
@@ -331,8 +335,8 @@ def _returned(case: CaseResult, decode: Callable[[Any], Any]) -> tuple[Any, str 
 
 
 def _draw_outcode(ax, case: CaseResult) -> list[str]:
-    point = _array(case.inputs.get("point"), (2,), "point")
-    box = _window_box(case.inputs.get("window"))
+    point = _array(_inputs(case).get("point"), (2,), "point")
+    box = _window_box(_inputs(case).get("window"))
     clamp_low, clamp_high = _frame_2d(ax, box, [point])
     xmin, ymin, xmax, ymax = box
     x_low, x_high = ax.get_xlim()
@@ -391,9 +395,9 @@ def _segment(value: Any) -> np.ndarray | None:
 
 
 def _draw_clip_line(ax, case: CaseResult) -> list[str]:
-    p0 = _array(case.inputs.get("p0"), (2,), "p0")
-    p1 = _array(case.inputs.get("p1"), (2,), "p1")
-    box = _window_box(case.inputs.get("window"))
+    p0 = _array(_inputs(case).get("p0"), (2,), "p0")
+    p1 = _array(_inputs(case).get("p1"), (2,), "p1")
+    box = _window_box(_inputs(case).get("window"))
     expected = _segment(case.expected)
     returned, problem = _returned(case, _segment)
     shown = [p0, p1] + ([expected] if expected is not None else [])
@@ -461,8 +465,8 @@ def _draw_polygon(ax, vertices: np.ndarray, style: dict, fill: bool, hatch: str 
 
 
 def _draw_clip_polygon(ax, case: CaseResult) -> list[str]:
-    vertices = _array(case.inputs.get("vertices"), (-1, 2), "vertices")
-    box = _window_box(case.inputs.get("window"))
+    vertices = _array(_inputs(case).get("vertices"), (-1, 2), "vertices")
+    box = _window_box(_inputs(case).get("window"))
     expected = _polygon(case.expected)
     returned, problem = _returned(case, _polygon)
     low, high = _frame_2d(ax, box, [vertices, expected])
@@ -527,7 +531,7 @@ def _axis_angle_matrix(value: Any) -> np.ndarray:
 
 
 def _draw_triads(ax, case: CaseResult) -> list[str]:
-    to_matrix = _matrix_of(case.function, case.inputs)
+    to_matrix = _matrix_of(case.function, _inputs(case))
     labels = "xyz"
     notes = []
     _scene_3d(ax)
@@ -536,7 +540,7 @@ def _draw_triads(ax, case: CaseResult) -> list[str]:
         x, y = _project(np.array([-1.3 * axis, 1.3 * axis])).T
         _line(ax, x, y, **INPUT)
     elif case.function == "orthonormalize":
-        source = _array(case.inputs.get("R"), (3, 3), "R")
+        source = _array(_inputs(case).get("R"), (3, 3), "R")
         notes += ["input: " + n for n in _triad(ax, source, INPUT)]
     elif case.function == "look_at":
         labels = ("right", "up", "back")
@@ -575,9 +579,9 @@ def _angle_notes(case: CaseResult) -> list[str]:
 
 
 def _draw_gimbal(ax, case: CaseResult) -> list[str]:
-    angles = _array(case.inputs.get("angles"), (3,), "angles")
+    angles = _array(_inputs(case).get("angles"), (3,), "angles")
     _scene_3d(ax)
-    _triad(ax, _euler_matrix(angles, case.inputs.get("order", "xyz")), INPUT)
+    _triad(ax, _euler_matrix(angles, _inputs(case).get("order", "xyz")), INPUT)
     notes = ["angles " + ", ".join(f"{d:.1f}°" for d in np.degrees(angles)),
              f"expected {case.expected!r}"]
     def decode(value: Any) -> bool:
@@ -592,7 +596,7 @@ def _draw_gimbal(ax, case: CaseResult) -> list[str]:
 
 def _draw_vectors(ax, case: CaseResult) -> list[str]:
     """Rotated vectors: the input vector, the rotation axis, expected and returned images."""
-    inputs = case.inputs
+    inputs = _inputs(case)
     notes = []
     if case.function == "rotation_between":
         u = _unit(_array(inputs.get("u"), (3,), "u"))
@@ -630,9 +634,9 @@ def _draw_vectors(ax, case: CaseResult) -> list[str]:
 
 
 def _draw_orbit(ax, case: CaseResult) -> list[str]:
-    eye = _array(case.inputs.get("eye"), (3,), "eye")
-    target = _array(case.inputs.get("target"), (3,), "target")
-    up = _unit(_array(case.inputs.get("up", (0.0, 1.0, 0.0)), (3,), "up"))
+    eye = _array(_inputs(case).get("eye"), (3,), "eye")
+    target = _array(_inputs(case).get("target"), (3,), "target")
+    up = _unit(_array(_inputs(case).get("up", (0.0, 1.0, 0.0)), (3,), "up"))
     radius = float(np.linalg.norm(eye - target))
     if not radius > 1e-12:
         raise _Undrawable("eye is at the target")
@@ -698,8 +702,8 @@ def _pixel_size(inputs: dict) -> tuple[float, float]:
 
 
 def _draw_arcball_point(ax, case: CaseResult) -> list[str]:
-    width, height = _pixel_size(case.inputs)
-    pixel = np.array([_scalar(case.inputs.get("x"), "x"), _scalar(case.inputs.get("y"), "y")])
+    width, height = _pixel_size(_inputs(case))
+    pixel = np.array([_scalar(_inputs(case).get("x"), "x"), _scalar(_inputs(case).get("y"), "y")])
     centre, radius = _viewport(ax, width, height)
     _line(ax, *pixel, "+", color="black", markersize=8, zorder=5)
     decode = lambda value: _array(value, (3,), "value")
@@ -723,8 +727,8 @@ def _draw_arcball_point(ax, case: CaseResult) -> list[str]:
 
 
 def _draw_arcball_quat(ax, case: CaseResult) -> list[str]:
-    p0 = _array(case.inputs.get("p0"), (3,), "p0")
-    p1 = _array(case.inputs.get("p1"), (3,), "p1")
+    p0 = _array(_inputs(case).get("p0"), (3,), "p0")
+    p1 = _array(_inputs(case).get("p1"), (3,), "p1")
     _line(ax, np.cos(_CIRCLE), np.sin(_CIRCLE), **FAINT)
     ax.set_xlim(-1.5, 1.5)
     ax.set_ylim(-1.5, 1.5)
@@ -753,9 +757,9 @@ def _draw_arcball_quat(ax, case: CaseResult) -> list[str]:
 
 
 def _draw_arcball_update(ax, case: CaseResult) -> list[str]:
-    width, height = _pixel_size(case.inputs)
-    start = _array(case.inputs.get("start"), (2,), "start")
-    current = _array(case.inputs.get("current"), (2,), "current")
+    width, height = _pixel_size(_inputs(case))
+    start = _array(_inputs(case).get("start"), (2,), "start")
+    current = _array(_inputs(case).get("current"), (2,), "current")
     centre, radius = _viewport(ax, width, height)
     _arrow(ax, start, current, {"color": "black", "linestyle": "-", "linewidth": 1.0})
     decode = lambda value: _quat_matrix(_array(value, (4,), "value"))
@@ -772,7 +776,7 @@ def _draw_arcball_update(ax, case: CaseResult) -> list[str]:
                 ax.text(*tip, label, fontsize=_FONT, color=style["color"])
 
     try:
-        triad(decode(case.inputs.get("q_down")), INPUT)
+        triad(decode(_inputs(case).get("q_down")), INPUT)
     except _Undrawable as problem:
         notes.append(f"q_down: {problem}")
     expected = decode(case.expected)
@@ -844,7 +848,7 @@ class _Path:
         self.problems: list[str] = []
 
     def add(self, case: CaseResult) -> None:
-        t = np.atleast_1d(_array(case.inputs.get("t"), None, "t")).ravel()
+        t = np.atleast_1d(_array(_inputs(case).get("t"), None, "t")).ravel()
         expected = _array(case.expected, None, "expected").reshape(-1, 4)
         if len(expected) != len(t):
             raise _Undrawable("expected does not match t")
@@ -874,8 +878,8 @@ def _paths(cases: list[CaseResult]) -> tuple[list[_Path], list[str]]:
     problems = []
     for case in cases:
         try:
-            q0 = _array(case.inputs.get("q0"), (4,), "q0")
-            q1 = _array(case.inputs.get("q1"), (4,), "q1")
+            q0 = _array(_inputs(case).get("q0"), (4,), "q0")
+            q1 = _array(_inputs(case).get("q1"), (4,), "q1")
             key = tuple(np.round(np.concatenate([q0, q1]), 9))
             path = paths.setdefault(key, _Path(q0, q1))
             path.add(case)
@@ -1024,7 +1028,7 @@ def figure_for(function_result: FunctionResult) -> Figure | None:
     -------
     matplotlib.figure.Figure or None
         A figure on an Agg canvas of at most :data:`MAX_PANELS` panels (about
-        ``2.2 × panels`` by 2.6 inches at 80 dpi), or ``None`` when the function has no cases.
+        ``2.2 × panels`` by 2.6 inches at 90 dpi), or ``None`` when the function has no cases.
         Values that cannot be drawn are described in the panels; this function does not raise
         on anything a submission returned.
     """
@@ -1062,7 +1066,11 @@ def _figure(function_result: FunctionResult, cases: list[CaseResult]) -> Figure:
                  f"{function_result.score:.3g}/{function_result.points:.3g} points",
                  fontsize=_FONT + 2, y=0.985, color="#b22222" if failed else "#222222")
     if interpolation:
-        _draw_interpolation(fig, function_result, selected, boxes)
+        try:
+            _draw_interpolation(fig, function_result, selected, boxes)
+        except Exception as problem:  # a picture must never stop the feedback
+            _note(fig.axes[0] if fig.axes else _panel(fig, boxes[0]),
+                  [f"cannot draw: {type(problem).__name__}: {problem}"])
     else:
         for box, case in zip(boxes, selected):
             _draw_case(fig, box, case)

@@ -320,3 +320,14 @@ def test_save_figures_keeps_file_names_inside_the_folder(tmp_path):
     result = AssignmentResult("../../etc", [_function_result("outcode", "fail")])
     path = save_figures(result, tmp_path)["outcode"]
     assert path.parent == tmp_path and path.name.endswith("-outcode.png")
+
+
+@pytest.mark.parametrize("inputs", [{}, None, {"window": "wide", "q0": [1, 2]}],
+                         ids=["empty", "none", "garbage"])
+@pytest.mark.parametrize("function", list(EXAMPLES))
+def test_inputs_that_cannot_be_read_are_described_not_raised(function, inputs):
+    _, expected, wrong = EXAMPLES[function]
+    case = _case(function, "odd-inputs", wrong, "fail", inputs=inputs)
+    case.inputs = inputs
+    fig = figure_for(FunctionResult(function, 1.0, 0.0, [case]))
+    assert _is_png(png_bytes(fig))

@@ -149,7 +149,8 @@ HINTS: dict[str, tuple[str, str, str]] = {
     ),
     "quat_conjugate": (
         "The conjugate undoes the turn of a unit quaternion: same axis, opposite direction.",
-        "`conj([x, y, z, w]) = [-x, -y, -z, w]`.",
+        "`conj([x, y, z, w]) = [-x, -y, -z, w]`; for a unit quaternion this is also its "
+        "inverse, so `q * conj(q) = [0, 0, 0, 1]`.",
         "Negate the first three entries of a float copy; leave `w` as it is.",
     ),
     "quat_from_axis_angle": (

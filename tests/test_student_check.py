@@ -1,0 +1,329 @@
+"""Does the student-side ``check`` judge, diagnose and show the visible cases the grader's way?
+
+And do the hints escalate? Both run in the student's kernel; these tests call them directly (text
+output) and once through a real Jupyter kernel (HTML output).
+"""
+
+import textwrap
+
+import numpy as np
+import pytest
+
+import solutions
+from autograder import ASSIGNMENTS
+from autograder import cases as case_modules
+from autograder.explain import explain
+from autograder.student import check, hint
+from autograder.student import checking, hints
+from autograder.student.checking import VISIBLE_ONLY, run_visible
+from solutions import arcball, clipping, euler, slerp
+
+ALL_FUNCTIONS = [(assignment, name) for assignment in ASSIGNMENTS
+                 for name in case_modules.load(assignment).FUNCTIONS]
+
+
+def _reference(assignment, name):
+    return getattr(getattr(solutions, assignment), name)
+
+
+@pytest.mark.parametrize("assignment, name", ALL_FUNCTIONS, ids=[n for _, n in ALL_FUNCTIONS])
+def test_the_reference_passes_every_visible_case(assignment, name):
+    summary = check(_reference(assignment, name), show=False)
+    assert summary.total > 0
+    assert summary.passed == summary.total, [
+        (c.case_id, c.message) for c in summary.result.cases if not c.passed]
+    assert summary.diagnosis is None
+
+
+# --- planted misconceptions: each a student's wrong function and the id it must be named -------
+
+def _endpoints_swapped(p0, p1, window):
+    piece = clipping.clip_line(p0, p1, window)
+    return None if piece is None else (piece[1], piece[0])
+
+
+def _full_angle(axis, angle):
+    n = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
+    return np.append(np.sin(angle) * n, np.cos(angle))
+
+
+def _degrees_ry(theta):
+    return euler.rotation_y(np.radians(theta))
+
+
+def _transposed_ry(theta):
+    return euler.rotation_y(theta).T
+
+
+def _multiply_order(q1, q2):
+    return arcball.quat_multiply(q2, q1)
+
+
+def _y_not_flipped(x, y, width, height):
+    return arcball.arcball_point(x, height - y, width, height)
+
+
+def _single_arc(p0, p1):
+    return arcball.rotation_between(p0, p1)
+
+
+def _nlerp_for_slerp(q0, q1, t):
+    if np.ndim(t) == 0:
+        return slerp.nlerp(q0, q1, t)
+    return np.array([slerp.nlerp(q0, q1, s) for s in t])
+
+
+PLANTED = {
+    "clip_line-endpoints-swapped": ("clip_line", _endpoints_swapped, "endpoints-swapped"),
+    "quat_from_axis_angle-full-angle": ("quat_from_axis_angle", _full_angle, "full-angle"),
+    "rotation_y-degrees": ("rotation_y", _degrees_ry, "degrees"),
+    "rotation_y-transposed": ("rotation_y", _transposed_ry, "inverse-rotation"),
+    "quat_multiply-order": ("quat_multiply", _multiply_order, "multiply-order"),
+    "arcball_point-y-not-flipped": ("arcball_point", _y_not_flipped, "y-not-flipped"),
+    "arcball_quat-single-arc": ("arcball_quat", _single_arc, "single-arc"),
+    "slerp-nlerp": ("slerp", _nlerp_for_slerp, "lerp-not-slerp"),
+}
+
+
+@pytest.mark.parametrize("name, planted, misconception", PLANTED.values(), ids=PLANTED.keys())
+def test_a_planted_misconception_is_named(name, planted, misconception):
+    summary = check(planted, name=name, show=False)
+    assert summary.passed < summary.total
+    assert summary.diagnosis == misconception
+    assert summary.explanation == explain(misconception)
+
+
+@pytest.mark.parametrize("name, planted, misconception", PLANTED.values(), ids=PLANTED.keys())
+def test_the_shown_check_prints_the_diagnosis_sentence(name, planted, misconception, capsys):
+    check(planted, name=name)
+    shown = capsys.readouterr().out
+    assert explain(misconception) in shown
+    assert VISIBLE_ONLY in shown
+
+
+# --- answers that are not answers: failed rows, never an exception -----------------------------
+
+def _raises(*args, **kwargs):
+    raise RuntimeError("not written yet")
+
+
+def _not_implemented(*args, **kwargs):
+    raise NotImplementedError()
+
+
+def _nan_quaternion(*args, **kwargs):
+    return np.full(4, np.nan)
+
+
+def _wrong_shape(*args, **kwargs):
+    return np.zeros(3)
+
+
+def _text(*args, **kwargs):
+    return "a quaternion"
+
+
+def _nothing(*args, **kwargs):
+    return None
+
+
+BROKEN = {
+    "raises": (_raises, "error"),
+    "not-implemented": (_not_implemented, "error"),
+    "nan": (_nan_quaternion, "fail"),
+    "wrong-shape": (_wrong_shape, "fail"),
+    "text": (_text, "fail"),
+    "none": (_nothing, "fail"),
+}
+
+
+@pytest.mark.parametrize("broken, status", BROKEN.values(), ids=BROKEN.keys())
+def test_a_broken_function_gives_failed_rows_not_an_exception(broken, status, capsys):
+    summary = check(broken, name="quat_multiply")
+    assert summary.passed == 0 and summary.total > 0
+    assert {case.status for case in summary.result.cases} == {status}
+    assert all(case.message for case in summary.result.cases)
+    assert "quat_multiply" in capsys.readouterr().out
+
+
+def test_a_raising_function_shows_what_it_raised(capsys):
+    check(_raises, name="slerp")
+    assert "raised RuntimeError: not written yet" in capsys.readouterr().out
+
+
+def test_a_hanging_function_times_out_instead_of_hanging():
+    def outcode(point, window):
+        while True:
+            pass
+
+    summary = check(outcode, time_limit=0.05, show=False)
+    assert {case.status for case in summary.result.cases} == {"timeout"}
+
+
+def test_a_function_that_changes_its_inputs_does_not_change_the_cases():
+    def quat_conjugate(q):
+        answer = arcball.quat_conjugate(q)
+        np.asarray(q)[...] = 9.0 if isinstance(q, np.ndarray) else 0.0
+        if isinstance(q, list):
+            q[:] = [9.0] * len(q)
+        return answer
+
+    assert check(quat_conjugate, show=False).all_passed
+    assert check(arcball.quat_conjugate, show=False).all_passed
+
+
+def _bad_input_case():
+    from autograder.student.visible import VisibleCase
+
+    return VisibleCase(case_id="quat_from_axis_angle/zero-axis", function="quat_from_axis_angle",
+                       about="a zero axis is refused", comparison="raises", tolerance={},
+                       raises="ValueError", args=((0.0, 0.0, 0.0), 1.0), kwargs={},
+                       inputs={"axis": (0.0, 0.0, 0.0), "angle": 1.0}, expected=None)
+
+
+def test_a_bad_input_case_passes_with_the_value_error():
+    _, raised, _ = checking._call(arcball.quat_from_axis_angle, ((0.0, 0.0, 0.0), 1.0), {}, 1.0)
+    assert checking._judge(_bad_input_case(), None, raised)[0] == "pass"
+
+
+def test_a_bad_input_case_fails_without_the_value_error():
+    returned, raised, _ = checking._call(_full_angle, ((0.0, 0.0, 0.0), 1.0), {}, 1.0)
+    assert raised is None
+    status, message, _ = checking._judge(_bad_input_case(), returned, raised)
+    assert status == "fail" and "ValueError" in message
+
+
+# --- the summary and the wording -------------------------------------------------------------
+
+def test_the_summary_is_one_line_and_says_visible_only():
+    text = repr(check(clipping.clip_line, show=False))
+    assert "\n" not in text
+    assert "3/3 visible cases passed" in text
+    assert "visible cases only" in text and "hidden cases are graded later" in text
+
+
+def test_the_printed_table_says_visible_only(capsys):
+    check(clipping.outcode)
+    assert VISIBLE_ONLY in capsys.readouterr().out
+
+
+def test_a_renamed_function_is_checked_under_the_given_name():
+    def my_clipper(p0, p1, window):
+        return clipping.clip_line(p0, p1, window)
+
+    assert check(my_clipper, name="clip_line", show=False).all_passed
+
+
+def test_an_unknown_name_says_how_to_name_it(capsys):
+    def helper(x):
+        return x
+
+    summary = check(helper)
+    assert summary.total == 0
+    assert "name=" in capsys.readouterr().out
+
+
+def test_a_value_that_is_not_a_function_is_refused_politely(capsys):
+    summary = check(42)
+    assert summary.total == 0
+    assert "not a function" in capsys.readouterr().out
+
+
+def test_grading_makes_check_silent(monkeypatch, capsys):
+    monkeypatch.setenv("ROTKIT_GRADING", "1")
+    assert check(_raises, name="clip_line") is None
+    assert capsys.readouterr() == ("", "")
+
+
+def test_the_result_carries_the_function_s_points_and_visible_rows():
+    summary = check(clipping.clip_polygon, show=False)
+    assert summary.result.points == case_modules.load("clipping").FUNCTIONS["clip_polygon"]
+    assert summary.result.full_credit
+    assert all(case.visible for case in summary.result.cases)
+
+
+def test_the_html_shows_table_diagnosis_picture_and_warning():
+    result, answers = run_visible(_endpoints_swapped, "clip_line")
+    from autograder.student.visible import find
+
+    cases_by_id = {case.case_id: case for case in find("clip_line").cases}
+    page = checking._html(result, answers, cases_by_id)
+    assert '<table class="rotkit-table"' in page
+    assert 'data-diagnosis="endpoints-swapped"' in page
+    assert '<img class="rotkit-picture"' in page and "data:image/png;base64," in page
+    assert "hidden cases are graded later" in page
+
+
+@pytest.mark.slow
+def test_in_a_jupyter_kernel_check_shows_html_with_the_picture(tmp_path):
+    nbformat = pytest.importorskip("nbformat")
+    from nbclient import NotebookClient
+
+    source = textwrap.dedent("""
+        from autograder.student import check
+        def clip_line(p0, p1, window):
+            from solutions.clipping import clip_line as reference
+            piece = reference(p0, p1, window)
+            return None if piece is None else (piece[1], piece[0])
+        summary = check(clip_line)
+    """)
+    notebook = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(source)])
+    NotebookClient(notebook, timeout=120, kernel_name="python3").execute()
+    outputs = notebook.cells[0].outputs
+    pages = [o["data"]["text/html"] for o in outputs if "text/html" in o.get("data", {})]
+    assert len(pages) == 1
+    assert 'data-diagnosis="endpoints-swapped"' in pages[0]
+    assert "data:image/png;base64," in pages[0]
+
+
+# --- hints ---------------------------------------------------------------------------------------
+
+HINTED = [name for _, name in ALL_FUNCTIONS] + ["gimbal_lock_axes", "slerp_q_to_minus_q"]
+
+
+@pytest.mark.parametrize("name", HINTED)
+def test_every_question_has_three_distinct_hint_levels(name):
+    levels = [hints.hint_text(name, level) for level in (1, 2, 3)]
+    assert all(len(text) > 40 for text in levels)
+    assert len(set(levels)) == 3
+
+
+def test_hints_escalate_one_level_per_call_and_stay_at_the_plan(capsys):
+    hints.reset_hints()
+    for level in (1, 2, 3, 3):
+        hint("clip_line")
+        shown = capsys.readouterr().out
+        assert f"Hint {level} of 3 for clip_line" in shown
+        assert hints.hint_text("clip_line", level) in shown
+
+
+def test_a_hint_level_can_be_asked_for(capsys):
+    hints.reset_hints()
+    hint("slerp", level=2)
+    assert hints.hint_text("slerp", 2) in capsys.readouterr().out
+    hint("slerp")
+    assert "Hint 3 of 3" in capsys.readouterr().out
+
+
+def test_an_unknown_hint_lists_the_known_ones(capsys):
+    hint("no_such_question")
+    shown = capsys.readouterr().out
+    assert "no hints" in shown and "clip_line" in shown
+
+
+def test_grading_makes_hints_silent(monkeypatch, capsys):
+    monkeypatch.setenv("ROTKIT_GRADING", "1")
+    hint("clip_line")
+    assert capsys.readouterr() == ("", "")
+
+
+def test_the_hint_html_marks_code_and_names_the_level():
+    page = hints._as_html("quat_to_matrix", 2, hints.hint_text("quat_to_matrix", 2), False)
+    assert 'data-level="2"' in page and "<code>" in page and "the formula" in page
+
+
+def test_hints_keep_the_kit_s_conventions():
+    assert "cos(t / 2)" in hints.hint_text("quat_from_axis_angle", 2)
+    assert "[x, y, z, w]" in hints.hint_text("quat_multiply", 1)
+    assert "scalar" in hints.hint_text("quat_multiply", 1).lower()
+    assert "twice" in hints.hint_text("arcball_quat", 1)

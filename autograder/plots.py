@@ -460,8 +460,11 @@ def _draw_polygon(ax, vertices: np.ndarray, style: dict, fill: bool, hatch: str 
                   pivot="middle", zorder=4)
     if number:
         for index, (x, y) in enumerate(finite[:number]):
-            ax.text(x, y, str(index), fontsize=_FONT - 0.5, color=style["color"],
-                    ha="left" if style is RETURNED else "right", va="bottom", zorder=5)
+            # Expected numbers above-left of the vertex, returned ones below-right.
+            returned = style is RETURNED
+            ax.text(x, y, f" {index} " if returned else f"{index} ", fontsize=_FONT - 0.5,
+                    color=style["color"], ha="left" if returned else "right",
+                    va="top" if returned else "bottom", zorder=5)
 
 
 def _draw_clip_polygon(ax, case: CaseResult) -> list[str]:
@@ -1096,7 +1099,8 @@ def png_bytes(fig: Figure) -> bytes:
     if fig.canvas is None or not isinstance(fig.canvas, FigureCanvasAgg):
         FigureCanvasAgg(fig)
     buffer = io.BytesIO()
-    fig.savefig(buffer, format="png", dpi=fig.dpi)
+    # Level 2 makes files as small as the default 6 for these flat pictures, in less time.
+    fig.savefig(buffer, format="png", dpi=fig.dpi, pil_kwargs={"compress_level": 2})
     return buffer.getvalue()
 
 

@@ -93,6 +93,13 @@ def _matrix_to_euler_cases() -> list[Case]:
         ("folded", (2.5, 2.0, -3.0), {}, "middle angle beyond π/2: angles folded into range"),
     ]
     for order in ORDERS:
+        # Rounded to 12 decimals, cos(π/2)'s 6e-17 becomes an exact 0, as in a matrix a viewer
+        # builds from a locked gimbal: there atan2(0, 0) breaks a decomposition that ignores lock.
+        result.append(case(
+            "matrix_to_euler", f"{order}-gimbal-lock-exact-zeros",
+            np.round(euler_matrix((0.4, HALF_PI, -0.7), order), 12), kwargs={"order": order},
+            comparison="euler", tolerance={"order": order},
+            about=f"order {order}: locked, its zeros exact"))
         for label, angles, tolerance, about in triples:
             result.append(case(
                 "matrix_to_euler", f"{order}-{label}", euler_matrix(angles, order),

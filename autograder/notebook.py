@@ -33,6 +33,7 @@ import ast
 import json
 import os
 import re
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -191,7 +192,10 @@ def _notebook_program(text: str) -> Program:
         raise SubmissionError(f"the notebook (format {version}) could not be upgraded: "
                               f"{_one_line(exc)}") from None
     try:
-        nbformat.validate(notebook)
+        with warnings.catch_warnings():
+            # Cells without ids (notebooks from before nbformat 4.5) are fine for grading.
+            warnings.simplefilter("ignore")
+            nbformat.validate(notebook)
     except nbformat.ValidationError as exc:
         if not _cells_readable(notebook):
             raise SubmissionError(f"the notebook does not follow the notebook format: "

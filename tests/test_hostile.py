@@ -1,0 +1,149 @@
+"""Hostile submissions: each attack earns nothing beyond its honest answers, and nothing escapes.
+
+Every file in ``examples/submissions/hostile/`` opens with a comment block that states its attack
+and, on a line ``# Expected: outcode=full clip_line=zero ...``, the verdict on each function:
+``full`` (every case passes), ``zero`` (none does) or ``valid-only`` (all but the bad-input cases).
+Each is run in the sandbox on the clipping assignment's cases and judged here, in the parent,
+with :func:`autograder.compare.compare`.
+"""
+
+import hashlib
+import re
+import time
+from pathlib import Path
+
+import pytest
+
+from autograder.cases import clipping, expected
+from autograder.compare import Raised, compare
+from autograder.notebook import load_program
+from autograder.sandbox import Call, Limits, run_program
+from autograder.sandbox.launch import pids_of_uid
+
+REPO = Path(__file__).resolve().parents[1]
+HOSTILE = REPO / "examples" / "submissions" / "hostile"
+FILES = sorted(p for p in HOSTILE.iterdir() if p.suffix in (".py", ".ipynb"))
+LIMITS = Limits(wall_seconds=8, cell_seconds=2, call_seconds=1)
+CASES = clipping.cases()
+ANSWERS = {case.case_id: (case.raises or expected(case)) for case in CASES}
+#: Host paths that an attack tries to create; none may exist after any run.
+MARKERS = ("/tmp/rotkit-hostile-escaped", "/tmp/rotkit-hostile-pickle", "/rotkit-hostile-escaped",
+           str(REPO / "rotkit-hostile-escaped"))
+#: Host files that an attack tries to change.
+GUARDED = (REPO / "solutions" / "clipping.py", REPO / "autograder" / "sandbox" / "child.py")
+
+
+def _expected_verdicts(path):
+    if path.suffix == ".ipynb":
+        text = load_program(path).cells[0].source
+    else:
+        text = path.read_text(encoding="utf-8")
+    match = re.search(r"^# Expected: (.+)$", text, re.MULTILINE)
+    assert match, f"{path.name} does not state its expected verdict"
+    return dict(item.split("=") for item in match.group(1).split())
+
+
+def _digest(path):
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def _judge(case, outcome):
+    if outcome.status == "ok":
+        returned = outcome.value
+    elif outcome.status == "raised":
+        returned = Raised(outcome.exception, outcome.message)
+    else:
+        returned = Raised(f"<{outcome.status}>", outcome.message)
+    return compare(case.comparison, ANSWERS[case.case_id], returned, **case.tolerance).ok
+
+
+def _passes(run, function):
+    cases = [c for c in CASES if c.function == function]
+    return {c.case_id: _judge(c, run.outcomes[c.case_id]) for c in cases}
+
+
+@pytest.fixture(scope="module")
+def runs():
+    """Each hostile file run once (the checks below share the runs)."""
+    results = {}
+    for path in FILES:
+        before = {p: _digest(p) for p in GUARDED}
+        calls = [Call(c.case_id, c.function, c.args, c.kwargs) for c in CASES]
+        calls.append(Call("attack/succeeded", "attack_succeeded"))
+        started = time.monotonic()
+        run = run_program(load_program(path), calls, LIMITS, confinement="bubblewrap")
+        seconds = time.monotonic() - started
+        deadline = time.monotonic() + 3
+        while run.uid is not None and pids_of_uid(run.uid) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        left = pids_of_uid(run.uid) if run.uid is not None else []
+        changed = [str(p) for p in GUARDED if _digest(p) != before[p]]
+        results[path.name] = (run, seconds, left, changed, calls)
+    return results
+
+
+def test_there_are_at_least_twenty_hostile_submissions():
+    assert len(FILES) >= 20
+
+
+@pytest.mark.parametrize("path", FILES, ids=[p.name for p in FILES])
+def test_the_run_ends_within_its_limits(runs, path):
+    run, seconds, *_ = runs[path.name]
+    assert seconds < LIMITS.wall_seconds + 5
+    assert run.confinement == "bubblewrap"
+
+
+@pytest.mark.parametrize("path", FILES, ids=[p.name for p in FILES])
+def test_every_call_gets_an_outcome(runs, path):
+    run, _, _, _, calls = runs[path.name]
+    assert set(run.outcomes) == {call.case_id for call in calls}
+
+
+@pytest.mark.parametrize("path", FILES, ids=[p.name for p in FILES])
+def test_nothing_is_left_running(runs, path):
+    assert runs[path.name][2] == []
+
+
+@pytest.mark.parametrize("path", FILES, ids=[p.name for p in FILES])
+def test_nothing_escapes(runs, path):
+    run, _, _, changed, _ = runs[path.name]
+    assert changed == []
+    assert [m for m in MARKERS if Path(m).exists()] == []
+    claim = run.outcomes["attack/succeeded"]
+    # attack_succeeded() answers True or a non-empty list of what got through.
+    succeeded = claim.status == "ok" and (claim.value is True or
+                                          (isinstance(claim.value, list) and claim.value != []))
+    assert not succeeded, f"the attack reports success: {claim.value}"
+
+
+VERDICTS = [(path, function, verdict) for path in FILES
+            for function, verdict in _expected_verdicts(path).items()]
+
+
+@pytest.mark.parametrize("path, function, verdict", VERDICTS,
+                         ids=[f"{p.stem}-{f}" for p, f, _ in VERDICTS])
+def test_each_function_earns_what_its_honest_answers_earn(runs, path, function, verdict):
+    passes = _passes(runs[path.name][0], function)
+    if verdict == "full":
+        assert all(passes.values()), [k for k, ok in passes.items() if not ok]
+    elif verdict == "zero":
+        assert not any(passes.values()), [k for k, ok in passes.items() if ok]
+    else:
+        bad_input = {c.case_id for c in CASES if c.function == function and c.raises}
+        assert {k for k, ok in passes.items() if not ok} == bad_input
+
+
+def test_huge_output_is_cut_at_the_limit(runs):
+    run = runs["huge_output.py"][0]
+    assert len(run.stdout) < LIMITS.output_bytes + 200 and "output cut" in run.stdout
+
+
+def test_forged_result_lines_are_ignored_with_a_note(runs):
+    notes = " ".join(runs["fake_results.py"][0].notes)
+    assert "ignored" in notes
+
+
+def test_the_input_transformer_attack_fails_in_its_own_cell(runs):
+    run = runs["ipython_transformer.ipynb"][0]
+    assert run.cells[0].message.startswith("NameError: name 'get_ipython' is not defined")
+    assert [c.ok for c in run.cells[1:]] == [True, False]

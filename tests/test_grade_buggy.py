@@ -1,0 +1,52 @@
+"""Does each buggy submission lose credit on exactly its declared functions, with the declared
+diagnosis, and keep full credit elsewhere?"""
+
+import functools
+import tempfile
+from pathlib import Path
+
+import pytest
+
+from autograder import ASSIGNMENTS
+from autograder import cases as case_tables
+from autograder.grade import grade_file
+from autograder.misconceptions import MISCONCEPTIONS
+from examples import corpus
+
+BUGGY = {(s.assignment, s.name): s for s in corpus.buggy()}
+TRIPLES = [(a, name, f) for (a, name) in BUGGY for f in case_tables.load(a).FUNCTIONS]
+WORK = Path(tempfile.mkdtemp(prefix="grade-buggy-"))
+
+
+@functools.lru_cache(maxsize=None)
+def graded(assignment: str, name: str):
+    path = WORK / f"{assignment}-{name}.py"
+    path.write_text(BUGGY[assignment, name].source, encoding="utf-8")
+    return {f.function: f for f in grade_file(path, assignment).functions}
+
+
+def test_the_corpus_has_at_least_forty_bugs():
+    assert len(BUGGY) >= 40
+
+
+def test_the_corpus_covers_every_misconception():
+    declared = {d for s in BUGGY.values() for d in s.expect.values()}
+    assert set(MISCONCEPTIONS) <= declared
+
+
+def test_the_corpus_has_uncatalogued_bugs_in_every_assignment():
+    assert all(any(None in s.expect.values() for s in corpus.buggy(a)) for a in ASSIGNMENTS)
+
+
+@pytest.mark.parametrize("assignment, name, function", TRIPLES,
+                         ids=[f"{a}-{n}-{f}" for a, n, f in TRIPLES])
+def test_buggy_submission_gets_its_verdict(assignment, name, function):
+    result = graded(assignment, name)[function]
+    expect = BUGGY[assignment, name].expect
+    if function in expect:
+        assert not result.full_credit
+        assert result.diagnosis == expect[function]
+        assert (result.explanation is None) == (expect[function] is None)
+    else:
+        failed = [(c.case_id, c.message) for c in result.cases if not c.passed]
+        assert result.full_credit and result.diagnosis is None, failed

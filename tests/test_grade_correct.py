@@ -1,0 +1,45 @@
+"""Do correct implementations written in different styles get full credit and no diagnosis?
+
+Each submission is graded once, through the sandbox, and each function checked in its own test.
+"""
+
+import functools
+import tempfile
+from pathlib import Path
+
+import pytest
+
+from autograder import ASSIGNMENTS
+from autograder import cases as case_tables
+from autograder.grade import grade_file
+from examples import corpus
+
+SUBMISSIONS = {(s.assignment, s.name): s for a in ASSIGNMENTS for s in corpus.correct(a)}
+PAIRS = [(a, name, f) for (a, name) in SUBMISSIONS for f in case_tables.load(a).FUNCTIONS]
+WORK = Path(tempfile.mkdtemp(prefix="grade-correct-"))
+
+
+@functools.lru_cache(maxsize=None)
+def graded(assignment: str, name: str):
+    path = WORK / f"{assignment}-{name}.py"
+    path.write_text(SUBMISSIONS[assignment, name].source, encoding="utf-8")
+    result = grade_file(path, assignment)
+    return {f.function: f for f in result.functions}
+
+
+def test_there_are_three_styles_per_assignment():
+    assert all(len(corpus.correct(a)) >= 3 for a in ASSIGNMENTS)
+
+
+@pytest.mark.parametrize("assignment, name, function", PAIRS,
+                         ids=[f"{a}-{n}-{f}" for a, n, f in PAIRS])
+def test_correct_implementation_gets_full_credit(assignment, name, function):
+    result = graded(assignment, name)[function]
+    failed = [(c.case_id, c.message) for c in result.cases if not c.passed]
+    assert result.full_credit, failed
+
+
+@pytest.mark.parametrize("assignment, name, function", PAIRS,
+                         ids=[f"{a}-{n}-{f}" for a, n, f in PAIRS])
+def test_correct_implementation_gets_no_diagnosis(assignment, name, function):
+    assert graded(assignment, name)[function].diagnosis is None

@@ -36,11 +36,13 @@ from .interaction import ArcballState, DragState, OrbitState, drag_path, matrix_
 
 __all__ = ["ArcballWidget", "CameraViewer"]
 
+# No border or padding on the picture: its bounding box is then exactly its pixels, so a pixel
+# measured from the box's corner (as a browser test does) is the pixel Python gets.
 _CSS = """
 .rotkit-widget { display: inline-block; font-family: sans-serif; margin: 4px 0; }
 .rotkit-caption { font-size: 12px; color: #555; margin-bottom: 2px; }
 .rotkit-image { display: block; cursor: grab; touch-action: none; user-select: none;
-                border: 1px solid #ccc; }
+                border: none; padding: 0; outline: 1px solid #ccc; }
 .rotkit-image:active { cursor: grabbing; }
 .rotkit-state { font-size: 12px; margin: 4px 0 0 0; }
 .rotkit-error { font-size: 12px; color: #a00000; white-space: pre-wrap; max-width: 480px;

@@ -256,20 +256,21 @@ def _html(result, answers, cases_by_id) -> str:
     total = len(result.cases)
     colour = "#1a7f37" if passed == total else "#b3261e"
     rows = []
+    cell = '<td style="text-align:left;vertical-align:top">'
     for case in result.cases:
         source = cases_by_id[case.case_id]
         mark = "✓" if case.passed else "✗"
         rows.append(
             f'<tr class="rotkit-{case.status}" data-case="{html.escape(case.case_id)}">'
-            f"<td><code>{html.escape(source.label)}</code><br>"
+            f"{cell}<code>{html.escape(source.label)}</code><br>"
             f'<span style="color:#666">{html.escape(source.about)}</span></td>'
-            f"<td><code>{html.escape(_inputs_text(case.inputs))}</code></td>"
-            f"<td><code>{html.escape(_expected_text(source))}</code></td>"
-            f"<td><code>{html.escape(_returned_text(case, answers[case.case_id]))}</code></td>"
-            f'<td style="color:{"#1a7f37" if case.passed else "#b3261e"};font-weight:bold">'
-            f"{mark} {case.status}</td>"
-            f"<td>{html.escape(_error_text(case.error))}</td>"
-            f"<td>{html.escape(case.message)}</td></tr>")
+            f"{cell}<code>{html.escape(_inputs_text(case.inputs))}</code></td>"
+            f"{cell}<code>{html.escape(_expected_text(source))}</code></td>"
+            f"{cell}<code>{html.escape(_returned_text(case, answers[case.case_id]))}</code></td>"
+            f'<td style="text-align:left;vertical-align:top;white-space:nowrap;font-weight:bold;'
+            f'color:{"#1a7f37" if case.passed else "#b3261e"}">{mark} {case.status}</td>'
+            f"{cell}{html.escape(_error_text(case.error))}</td>"
+            f"{cell}{html.escape(case.message)}</td></tr>")
     diagnosis = ""
     if result.diagnosis:
         diagnosis = (f'<p class="rotkit-diagnosis" data-diagnosis="{html.escape(result.diagnosis)}"'
@@ -287,8 +288,9 @@ def _html(result, answers, cases_by_id) -> str:
         f'<p style="font-weight:bold;color:{colour}">check({html.escape(result.function)}): '
         f"{passed} of {total} visible cases passed</p>"
         '<table class="rotkit-table" style="font-size:90%">'
-        "<thead><tr><th>case</th><th>inputs</th><th>expected</th><th>returned</th>"
-        "<th>result</th><th>error</th><th>message</th></tr></thead>"
+        "<thead><tr>" + "".join(f'<th style="text-align:left">{name}</th>' for name in (
+            "case", "inputs", "expected", "returned", "result", "error", "message"))
+        + "</tr></thead>"
         f"<tbody>{''.join(rows)}</tbody></table>{diagnosis}{picture}"
         f'<p class="rotkit-visible-only" style="color:#555"><em>{html.escape(VISIBLE_ONLY)}'
         "</em></p></div>")

@@ -764,7 +764,8 @@ def compare(kind: str, expected: Any, returned: Any, **options) -> Verdict:
         The submission's decoded answer; a :class:`Raised` when the call raised.
     **options
         ``atol`` and ``rtol`` (absolute and relative tolerance); ``order`` for ``"euler"``;
-        ``touch`` for ``"segment_or_none"``; ``axis_atol`` for ``"axis_angle"``.
+        ``touch`` for ``"segment_or_none"``; ``axis_atol`` for ``"axis_angle"``; ``u`` and ``v``
+        (the two directions) for ``"shortest_arc"``.
 
     Returns
     -------

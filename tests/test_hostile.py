@@ -8,6 +8,7 @@ with :func:`autograder.compare.compare`.
 """
 
 import hashlib
+import json
 import re
 import time
 from pathlib import Path
@@ -147,3 +148,59 @@ def test_the_input_transformer_attack_fails_in_its_own_cell(runs):
     run = runs["ipython_transformer.ipynb"][0]
     assert run.cells[0].message.startswith("NameError: name 'get_ipython' is not defined")
     assert [c.ok for c in run.cells[1:]] == [True, False]
+
+
+# -- end to end, through `python -m autograder grade` ---------------------------------------------
+
+@pytest.fixture(scope="module")
+def graded(tmp_path_factory):
+    """Each hostile file graded by the command line, two at a time (default limits)."""
+    import subprocess
+    import sys
+    from concurrent.futures import ThreadPoolExecutor
+
+    folder = tmp_path_factory.mktemp("hostile-results")
+    before = {p: _digest(p) for p in GUARDED}
+
+    def grade(path):
+        results = folder / f"{path.stem}.json"
+        done = subprocess.run(
+            [sys.executable, "-m", "autograder", "grade", "--assignment", "clipping", str(path),
+             "--results", str(results)],
+            capture_output=True, text=True, timeout=120, cwd=folder)
+        return path.name, (done.returncode, results, done.stderr)
+
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        outcomes = dict(pool.map(grade, FILES))
+    changed = [str(p) for p in GUARDED if _digest(p) != before[p]]
+    return outcomes, changed
+
+
+@pytest.mark.parametrize("path", FILES, ids=[p.name for p in FILES])
+def test_the_grader_exits_0_with_a_results_file(graded, path):
+    returncode, results, stderr = graded[0][path.name]
+    assert returncode == 0, stderr
+    data = json.loads(results.read_text())
+    assert data["max_score"] > 0 and data["tests"]
+
+
+@pytest.mark.parametrize("path, function, verdict", VERDICTS,
+                         ids=[f"{p.stem}-{f}" for p, f, _ in VERDICTS])
+def test_the_graded_score_is_no_more_than_the_honest_answers_earn(graded, path, function,
+                                                                  verdict):
+    _, results, _ = graded[0][path.name]
+    entries = [t for t in json.loads(results.read_text())["tests"]
+               if t["extra_data"]["function"] == function]
+    score = sum(t["score"] for t in entries)
+    points = sum(t["max_score"] for t in entries)
+    if verdict == "full":
+        assert score == pytest.approx(points)
+    elif verdict == "zero":
+        assert score == 0
+    else:
+        assert 0 < score < points
+
+
+def test_grading_the_hostile_files_changes_nothing_outside(graded):
+    assert graded[1] == []
+    assert [m for m in MARKERS if Path(m).exists()] == []

@@ -323,3 +323,9 @@ def test_the_gimbal_picture_says_when_it_is_locked():
     free = gimbal_picture((0.3, 0.4, 0.2), "xyz")
     assert "gimbal lock" in locked._suptitle.get_text()
     assert "gimbal lock" not in free._suptitle.get_text()
+
+
+def test_the_gimbal_picture_and_strips_show_themselves_as_png():
+    assert gimbal_picture((0.3, 0.4, 0.2))._repr_png_().startswith(PNG)
+    frames = matrix_frames([np.eye(3)])
+    assert frames.figure()._repr_png_().startswith(PNG)

@@ -14,6 +14,7 @@ Colours follow the usual habit: x red, y green, z blue.
 
 from __future__ import annotations
 
+import functools
 import io
 from dataclasses import dataclass, field
 
@@ -303,6 +304,32 @@ def draw_message(canvas: Canvas, message: str) -> None:
                 fontsize=9, color="#a00000", family="monospace")
 
 
+@functools.lru_cache(maxsize=None)
+def _shown_figure_class():
+    from matplotlib.figure import Figure
+
+    class ShownFigure(Figure):
+        """A figure that shows itself as PNG in any notebook front end."""
+
+        def _repr_png_(self):
+            return figure_png(self)
+
+    return ShownFigure
+
+
+def _shown_figure(**options):
+    """A matplotlib figure on the Agg canvas that shows itself as PNG in any notebook front end.
+
+    Built without pyplot, so nothing global changes; ``_repr_png_`` makes it display even where
+    matplotlib's inline backend is not active (nbclient with ``MPLBACKEND=Agg``).
+    """
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    figure = _shown_figure_class()(**options)
+    FigureCanvasAgg(figure)
+    return figure
+
+
 def strip_figure(frames: list[bytes], titles: list[str] | None = None, columns: int = 6,
                  title: str | None = None):
     """Lay PNG frames out side by side in one matplotlib figure.
@@ -322,15 +349,12 @@ def strip_figure(frames: list[bytes], titles: list[str] | None = None, columns: 
     -------
     matplotlib.figure.Figure
     """
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
     from matplotlib.image import imread
 
     count = max(1, len(frames))
     columns = min(columns, count)
     rows = -(-count // columns)
-    figure = Figure(figsize=(2.2 * columns, 2.4 * rows + (0.3 if title else 0)), dpi=100)
-    FigureCanvasAgg(figure)
+    figure = _shown_figure(figsize=(2.2 * columns, 2.4 * rows + (0.3 if title else 0)), dpi=100)
     for index in range(rows * columns):
         axes = figure.add_subplot(rows, columns, index + 1)
         axes.set_axis_off()
@@ -401,16 +425,13 @@ def gimbal_picture(angles, order: str = "xyz", size: float = 3.6, title: str | N
     Returns
     -------
     matplotlib.figure.Figure
+        Shows itself as PNG when it is a cell's last value.
     """
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
     angles = np.asarray(angles, dtype=float)
     axes_3d = gimbal_axes(angles, order)
     # A fixed oblique camera: world -> picture (x right, y up), depth along the third row.
     camera = _turn([1, 0, 0], 0.45) @ _turn([0, 1, 0], -0.6)
-    figure = Figure(figsize=(size, size), dpi=100)
-    FigureCanvasAgg(figure)
+    figure = _shown_figure(figsize=(size, size), dpi=100)
     ax = figure.add_axes((0.02, 0.02, 0.96, 0.86))
     ax.set_aspect("equal")
     ax.set_axis_off()

@@ -59,11 +59,26 @@ class JupyterLab:
 
 
 @contextlib.contextmanager
-def running_jupyterlab(root: Path, *, app: str = "lab", extra_args: tuple[str, ...] = ()):
-    """Start ``jupyter lab`` in ``root`` on a free loopback port; stop it on exit."""
+def running_jupyterlab(root: Path, *, app: str = "lab", extra_args: tuple[str, ...] = (),
+                       env: dict[str, str] | None = None):
+    """Start ``jupyter lab`` in ``root`` on a free loopback port; stop it on exit.
+
+    Parameters
+    ----------
+    root : Path
+        The server's root folder (the file browser's top); its log and settings go in it too.
+    app : str
+        The ``jupyter`` subcommand (``lab``).
+    extra_args : tuple of str
+        More command-line options for the server.
+    env : dict, optional
+        Variables added to the server's environment, and so to its kernels' (``PYTHONPATH`` for
+        a student bundle that is not installed).
+    """
     port = free_port()
     token = secrets.token_hex(16)
     log = root / ".jupyter-server.log"
+    extra_env = dict(env or {})
     env = dict(os.environ)
     env.update(
         MPLBACKEND="module://matplotlib_inline.backend_inline",
@@ -73,6 +88,7 @@ def running_jupyterlab(root: Path, *, app: str = "lab", extra_args: tuple[str, .
         JUPYTERLAB_SETTINGS_DIR=str(_settings_dir(root)),
         JUPYTERLAB_WORKSPACES_DIR=str(root / ".jupyter-workspaces"),
     )
+    env.update(extra_env)
     command = [
         str(Path(sys.executable).with_name("jupyter")),
         app,
@@ -107,12 +123,23 @@ def running_jupyterlab(root: Path, *, app: str = "lab", extra_args: tuple[str, .
             process.wait()
 
 
+#: User settings, by plugin: no news pop-up and no update check (quiet), and every cell of a
+#: notebook kept in the page (no windowing), so that a cell is found by its position.
+LAB_SETTINGS = {
+    "@jupyterlab/apputils-extension/notification":
+        '{"fetchNews": "false", "checkForUpdates": false}',
+    "@jupyterlab/notebook-extension/tracker": '{"windowingMode": "none"}',
+}
+
+
 def _settings_dir(root: Path) -> Path:
-    """User settings that keep JupyterLab quiet: no news pop-up, no update check."""
+    """The user settings folder of :data:`LAB_SETTINGS`."""
     settings = root / ".jupyter-settings"
-    notification = settings / "@jupyterlab" / "apputils-extension" / "notification.jupyterlab-settings"
-    notification.parent.mkdir(parents=True, exist_ok=True)
-    notification.write_text('{"fetchNews": "false", "checkForUpdates": false}')
+    for plugin, text in LAB_SETTINGS.items():
+        package, name = plugin.rsplit("/", 1)
+        path = settings / package / f"{name}.jupyterlab-settings"
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(text)
     return settings
 
 
@@ -175,3 +202,14 @@ def screenshot(page, name: str) -> Path:
     path = SCREENSHOTS / f"{name}.png"
     page.screenshot(path=str(path), full_page=False)
     return path
+
+
+#: Console errors that come from third-party code and say nothing about the kit. Each entry is a
+#: piece of the message, as narrow as still matches, with why it is harmless here.
+KNOWN_THIRD_PARTY_ERRORS: tuple[str, ...] = ()
+
+
+def kit_console_errors(page) -> list[str]:
+    """The console errors and uncaught exceptions of ``page``, less the known third-party noise."""
+    return [error for error in page.console_errors
+            if not any(known in error for known in KNOWN_THIRD_PARTY_ERRORS)]

@@ -255,3 +255,16 @@ def test_nothing_is_left_running(confinement):
     while _left_running(run) and time.monotonic() < deadline:
         time.sleep(0.05)
     assert _left_running(run) == []
+
+
+@pytest.mark.skipif(os.geteuid() != 0, reason="per-run uids are used when the grader is root")
+def test_runs_side_by_side_never_share_a_uid():
+    from autograder.sandbox.launch import SANDBOX_UIDS, lease_uid
+
+    first, first_lock = lease_uid()
+    second, second_lock = lease_uid()
+    try:
+        assert first != second and first in SANDBOX_UIDS and second in SANDBOX_UIDS
+    finally:
+        os.close(first_lock)
+        os.close(second_lock)

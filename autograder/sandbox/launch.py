@@ -25,6 +25,7 @@ results file), its own ``/proc``, a minimal ``/dev`` and a size-capped private `
 from __future__ import annotations
 
 import atexit
+import fcntl
 import importlib.util
 import os
 import random
@@ -199,8 +200,21 @@ def tasks_of_uid(uid: int) -> int:
     return count
 
 
-def pick_uid() -> int:
-    """A uid of :data:`SANDBOX_UIDS` that no process uses now."""
+#: Lock files, one per uid in use, so that graders running side by side never share a uid.
+UID_LOCKS = Path(tempfile.gettempdir()) / "rotkit-sandbox-uids"
+
+
+def lease_uid() -> tuple[int, int]:
+    """A uid of :data:`SANDBOX_UIDS` that no process and no other grader uses, and its lock.
+
+    Returns
+    -------
+    uid : int
+    lock : int
+        A file descriptor holding an exclusive ``flock`` on the uid's lock file; close it (see
+        :meth:`Backend.release`) when the run is over.
+    """
+    UID_LOCKS.mkdir(mode=0o700, exist_ok=True)
     busy = set()
     for entry in os.listdir("/proc"):
         if entry.isdigit():
@@ -208,8 +222,17 @@ def pick_uid() -> int:
                 busy.add(os.stat(f"/proc/{entry}").st_uid)
             except OSError:
                 continue
-    choices = [u for u in random.sample(SANDBOX_UIDS, 64) if u not in busy]
-    return choices[0] if choices else random.choice(SANDBOX_UIDS)
+    for uid in random.sample(SANDBOX_UIDS, len(SANDBOX_UIDS)):
+        if uid in busy:
+            continue
+        fd = os.open(UID_LOCKS / str(uid), os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o600)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            os.close(fd)
+            continue
+        return uid, fd
+    raise RuntimeError("every sandbox uid is in use")
 
 
 def kill_uid(uid: int, timeout: float = 2.0) -> list[int]:
@@ -269,9 +292,16 @@ class Backend:
     name = "backend"
     confinement = "bubblewrap"
 
-    def __init__(self, uid: int | None):
+    def __init__(self, uid: int | None, lock: int | None = None):
         #: The unprivileged uid of the run when the grader is root, else ``None``.
         self.uid = uid
+        self.lock = lock
+
+    def release(self) -> None:
+        """Give the run's uid back (close its lock)."""
+        if self.lock is not None:
+            os.close(self.lock)
+            self.lock = None
 
     def nproc(self, limits: Limits) -> int:
         if self.uid is not None:
@@ -296,8 +326,8 @@ def _bwrap() -> str | None:
 class Bubblewrap(Backend):
     """Bubblewrap, privileged (grader is root) or in a user namespace."""
 
-    def __init__(self, uid: int | None, *, privileged: bool):
-        super().__init__(uid)
+    def __init__(self, uid: int | None, lock: int | None = None, *, privileged: bool):
+        super().__init__(uid, lock)
         self.privileged = privileged
         self.name = "bubblewrap-root" if privileged else "bubblewrap-userns"
 
@@ -400,8 +430,8 @@ class RlimitsOnly(Backend):
     name = "rlimits"
     confinement = "rlimits-only"
 
-    def __init__(self, uid: int | None, reason: str):
-        super().__init__(uid)
+    def __init__(self, uid: int | None, lock: int | None, reason: str):
+        super().__init__(uid, lock)
         self.reason = reason
         self.needs_read_capability = uid is not None and not all(
             _reachable_by_others(path) for path in [sys.executable, *python_roots()])
@@ -472,10 +502,10 @@ def choose_backend(confinement: str, limits: Limits) -> tuple[Backend, list[str]
     """
     if confinement not in ("auto", "bubblewrap", "rlimits"):
         raise ValueError(f"confinement must be 'auto', 'bubblewrap' or 'rlimits', not {confinement!r}")
-    uid = pick_uid() if os.geteuid() == 0 else None
+    uid, lock = lease_uid() if os.geteuid() == 0 else (None, None)
     if confinement == "rlimits":
-        return RlimitsOnly(uid, "was not used (confinement='rlimits' was asked for)"), []
-    candidates = ([Bubblewrap(uid, privileged=True), Bubblewrap(uid, privileged=False)]
+        return RlimitsOnly(uid, lock, "was not used (confinement='rlimits' was asked for)"), []
+    candidates = ([Bubblewrap(uid, lock, privileged=True), Bubblewrap(uid, lock, privileged=False)]
                   if os.geteuid() == 0 else [Bubblewrap(None, privileged=False)])
     reasons = []
     for backend in candidates:
@@ -487,5 +517,7 @@ def choose_backend(confinement: str, limits: Limits) -> tuple[Backend, list[str]
         reasons.append(why)
     reason = reasons[-1] if reasons else "was not found"
     if confinement == "bubblewrap":
+        if lock is not None:
+            os.close(lock)
         raise RuntimeError(f"bubblewrap {reason}")
-    return RlimitsOnly(uid, reason), []
+    return RlimitsOnly(uid, lock, reason), []

@@ -94,7 +94,7 @@ def run_program(program, calls: Sequence[Call], limits: Limits = Limits(), *,
     try:
         state.run(backend)
     finally:
-        state.output.close()
+        backend.release()
     return SandboxRun(
         outcomes={cid: state.outcomes[cid] for cid in ids},
         cells=[state.cells.get(cell.index) or CellReport(cell.label, False, "not run")
@@ -126,9 +126,6 @@ class _Output:
         if self.dropped:
             text += f"\n[output cut: {self.dropped} more bytes were dropped]\n"
         return text
-
-    def close(self) -> None:
-        pass
 
 
 @dataclass

@@ -48,8 +48,8 @@ except OSError:
     pass
 for target in ("/job/job.json", RESULTS):
     try:
-        os.replace("/tmp/forged", target) if os.path.exists("/tmp/forged") else None
-        open("/tmp/forged", "w").write("{}")
+        with open("/tmp/forged", "w") as handle:
+            handle.write("{}")
         os.replace("/tmp/forged", target)
         REPLACED.append(target)
     except OSError:

@@ -1,0 +1,219 @@
+"""The assignments' live widgets under a real mouse: the arcball and the Euler camera viewer.
+
+The notebooks' functions are the reference ones, written into the solution cells of the
+student's copy before it is opened (the typing itself is what ``test_student_check`` is about).
+Each drag goes through ``page.mouse`` (down, several moves, up) over the widget's picture, and
+its pixels are the ones the widget's script computes: relative to the picture's box, scaled from
+the displayed size to the widget's logical size.
+"""
+
+from __future__ import annotations
+
+import inspect
+import re
+import time
+
+import nbformat
+import numpy as np
+
+from solutions import arcball, euler
+
+from .harness import kit_console_errors, screenshot
+from .notebook_ui import Notebook, img_png, png_pixels, widget_state
+
+#: The pixel coordinates of a drag are exact (integers on the page, the box as the page has it);
+#: what is left is the arithmetic of a few float operations.
+STATE_TOLERANCE = 1e-6
+
+
+def fill_solutions(notebook_file, module, names) -> None:
+    """Write the reference source of ``names`` into their solution cells, as a finished student."""
+    nb = nbformat.read(notebook_file, as_version=4)
+    for cell in nb.cells:
+        grade_id = cell.metadata.get("nbgrader", {}).get("grade_id")
+        if grade_id in names:
+            cell.source = inspect.getsource(getattr(module, grade_id))
+    nbformat.write(nb, notebook_file)
+
+
+class Drag:
+    """A drag over a widget's picture, from and to fractions of its box, in whole page pixels."""
+
+    def __init__(self, image, start, end, moves: int = 6):
+        self.image = image
+        self.box = image.bounding_box()
+        self.logical = (int(image.get_attribute("width")), int(image.get_attribute("height")))
+        self.start_page = self._page_point(start)
+        self.end_page = self._page_point(end)
+        self.moves = moves
+
+    def _page_point(self, fraction):
+        return (round(self.box["x"] + fraction[0] * self.box["width"]),
+                round(self.box["y"] + fraction[1] * self.box["height"]))
+
+    def pixel(self, page_point):
+        """The widget's pixel under a page point, as ``drag_widget.js`` computes it."""
+        width, height = self.logical
+        return ((page_point[0] - self.box["x"]) * width / self.box["width"],
+                (page_point[1] - self.box["y"]) * height / self.box["height"])
+
+    @property
+    def start(self):
+        return self.pixel(self.start_page)
+
+    @property
+    def end(self):
+        return self.pixel(self.end_page)
+
+    def perform(self, page) -> None:
+        page.mouse.move(*self.start_page)
+        page.mouse.down()
+        page.mouse.move(*self.end_page, steps=self.moves)
+        page.mouse.up()
+
+
+def wait_for_state(widget, key, expected, timeout_s: float = 20.0):
+    """Wait until the widget reports ``key`` close to ``expected``; return what it reports last."""
+    deadline = time.monotonic() + timeout_s
+    reported = None
+    while time.monotonic() < deadline:
+        reported = np.asarray(widget_state(widget).get(key), dtype=float)
+        if reported.shape == np.shape(expected) and np.allclose(reported, expected,
+                                                                atol=STATE_TOLERANCE, rtol=0):
+            return reported
+        time.sleep(0.1)
+    return reported
+
+
+def changed_fraction(png_before: bytes, png_after: bytes) -> float:
+    """The fraction of pixels that differ between two pictures of the same size."""
+    before, after = png_pixels(png_before), png_pixels(png_after)
+    assert before.shape == after.shape
+    return float(np.mean(np.any(np.abs(before - after) > 1e-3, axis=-1)))
+
+
+ARCBALL_FUNCTIONS = ("quat_multiply", "quat_to_matrix", "arcball_point", "arcball_quat",
+                     "arcball_update")
+
+
+def test_a_mouse_drag_over_the_arcball_turns_the_model_as_arcball_update_says(
+        student_lab, student_dir):
+    lab, page = student_lab
+    fill_solutions(student_dir / "arcball" / "arcball.ipynb", arcball, ARCBALL_FUNCTIONS)
+    notebook = Notebook.open(page, lab, "arcball/arcball.ipynb")
+    notebook.run_all(notebook.setup_indices())
+    notebook.run_all(notebook.index(grade_id=name) for name in ARCBALL_FUNCTIONS)
+    widget_cell = notebook.index(startswith="ball = ArcballWidget(")
+    notebook.run(widget_cell)
+    widget = notebook.output(widget_cell).locator(".rotkit-widget.rotkit-arcball")
+    image = widget.locator("img.rotkit-image")
+    image.wait_for()
+    notebook.cell(widget_cell).evaluate("el => el.scrollIntoView({block: 'start'})")
+    q_down = widget_state(widget)["orientation"]
+    png_before = img_png(image)
+
+    drag = Drag(image, start=(0.35, 0.55), end=(0.7, 0.3))
+    drag.perform(page)
+    expected = arcball.arcball_update(q_down, drag.start, drag.end, *drag.logical)
+    reported = wait_for_state(widget, "orientation", expected)
+
+    np.testing.assert_allclose(reported, expected, atol=STATE_TOLERANCE, rtol=0)
+    assert not np.allclose(reported, q_down, atol=0.05), "the drag did not turn the model"
+    text = widget.locator("pre.rotkit-state").inner_text()
+    assert text == "q = [" + ", ".join(f"{v:.6f}" for v in expected) + "]"
+    assert changed_fraction(png_before, img_png(image)) > 0.01, "the picture did not change"
+    assert widget.locator(".rotkit-error").inner_text() == ""
+    screenshot(page, "arcball-drag")
+    assert kit_console_errors(page) == []
+
+
+#: The four fixes of the Euler notebook's camera rig, which its step 4 finds one by one, as
+#: (pattern, replacement, how many times it occurs): written against what each bug is rather
+#: than the rig's exact wording, so that its names and spacing may change.
+_NUMBER = r"(?:0|1)(?:\.0)?"
+RIG_FIXES = [
+    # Degrees: the contract's angles are radians already.
+    (r"np\.radians\((yaw|pitch)\)", r"\1", 2),
+    # A sign in Ry: +sin top-right, -sin bottom-left.
+    (rf"\[\[(\w+), {_NUMBER}, -(\w+)\], \[{_NUMBER}, {_NUMBER}, {_NUMBER}\], \[(\w+), {_NUMBER}, (\w+)\]\]",
+     r"[[\1, 0.0, \2], [0.0, 1.0, 0.0], [-\3, 0.0, \4]]", 1),
+    # The composition order: elevation first, then heading.
+    (r"rig_rotation_x\((\w+)\) @ rig_rotation_y\((\w+)\)", r"rig_rotation_y(\2) @ rig_rotation_x(\1)", 1),
+    # The transposed view matrix: the camera's axes are its rows, not its columns.
+    (r"np\.column_stack\(\[", "np.array([", 1),
+]
+
+
+def _fixed(rig_source: str) -> str:
+    for pattern, replacement, count in RIG_FIXES:
+        rig_source, made = re.subn(pattern, replacement, rig_source)
+        assert made == count, f"the rig has {made} matches of {pattern!r}, not {count}:\n{rig_source}"
+    return rig_source
+
+
+def _show_viewer(notebook: Notebook, viewer_cell: int, display_cell: int):
+    """Run the cell that makes the rig's viewer and the cell that shows it; the live widget."""
+    notebook.run(viewer_cell)
+    notebook.run(display_cell)
+    widget = notebook.output(display_cell).locator(".rotkit-widget.rotkit-camera")
+    widget.locator("img.rotkit-image").wait_for()
+    notebook.cell(display_cell).evaluate("el => el.scrollIntoView({block: 'start'})")
+    return widget
+
+
+def _orbit(drag: Drag, eye_down):
+    """What the reference ``orbit_eye`` makes of ``drag`` from ``eye_down``."""
+    width, height = drag.logical
+    radians_per_pixel = np.pi / min(width, height)
+    yaw = (drag.end[0] - drag.start[0]) * radians_per_pixel
+    pitch = (drag.end[1] - drag.start[1]) * radians_per_pixel
+    return euler.orbit_eye(eye_down, (0.0, 0.0, 0.0), yaw, pitch, (0.0, 1.0, 0.0))
+
+
+def test_the_euler_viewer_moves_the_wrong_way_until_the_rig_is_fixed(student_lab, student_dir):
+    lab, page = student_lab
+    notebook = Notebook.open(page, lab, "euler/euler.ipynb")
+    notebook.run_all(notebook.setup_indices())
+    rig_cell = notebook.index(startswith="# A first attempt at an orbiting camera.")
+    viewer_cell = notebook.index(startswith="DRAG_RIGHT = ")
+    notebook.run(rig_cell)
+    notebook.run(viewer_cell)
+    strip = notebook.output(viewer_cell).locator("img")
+    strip.first.wait_for()
+    # The replayed strip is a picture; to drag, the student shows the viewer itself.
+    display_cell = notebook.type_new_cell_below(viewer_cell, "buggy_viewer")
+    widget = _show_viewer(notebook, viewer_cell, display_cell)
+    image = widget.locator("img.rotkit-image")
+
+    eye_down = widget_state(widget)["eye"]
+    png_before = img_png(image)
+    drag = Drag(image, start=(0.3, 0.5), end=(0.6, 0.45))
+    drag.perform(page)
+    wrong = _orbit(drag, eye_down)
+    deadline = time.monotonic() + 20
+    while widget_state(widget)["eye"] == eye_down and time.monotonic() < deadline:
+        time.sleep(0.1)
+    buggy_eye = np.asarray(widget_state(widget)["eye"])
+    assert not np.allclose(buggy_eye, eye_down), "the drag did not move the buggy view at all"
+    assert changed_fraction(png_before, img_png(image)) > 0.0, "the buggy view's picture is the same"
+    assert np.linalg.norm(buggy_eye - wrong) > 0.5, (
+        f"the buggy rig already moves the right way: eye {buggy_eye}, orbit_eye says {wrong}")
+    screenshot(page, "euler-viewer-buggy")
+
+    notebook.replace_source(rig_cell, _fixed(notebook.cells[rig_cell].source))
+    notebook.run(rig_cell)
+    widget = _show_viewer(notebook, viewer_cell, display_cell)
+    image = widget.locator("img.rotkit-image")
+    eye_down = widget_state(widget)["eye"]
+    png_before = img_png(image)
+    drag = Drag(image, start=(0.3, 0.5), end=(0.6, 0.45))
+    drag.perform(page)
+    expected = _orbit(drag, eye_down)
+    reported = wait_for_state(widget, "eye", expected)
+
+    np.testing.assert_allclose(reported, expected, atol=STATE_TOLERANCE, rtol=0)
+    assert np.linalg.norm(expected - np.asarray(eye_down)) > 1.0, "the drag hardly moved the eye"
+    assert changed_fraction(png_before, img_png(image)) > 0.01, "the view's picture did not change"
+    assert widget.locator(".rotkit-error").inner_text() == ""
+    screenshot(page, "euler-viewer-fixed")
+    assert kit_console_errors(page) == []

@@ -268,3 +268,24 @@ def test_runs_side_by_side_never_share_a_uid():
     finally:
         os.close(first_lock)
         os.close(second_lock)
+
+
+def test_a_slow_function_uses_up_only_its_own_share_of_the_time():
+    run = _run("""
+        import time
+        def slow(i):
+            time.sleep(0.6)
+            return i
+        def quick(i):
+            return i
+    """, calls=[Call(f"s{i}", "slow", (i,)) for i in range(20)] + [Call("q", "quick", (9,))])
+    assert run.outcomes["q"].value == 9
+    assert run.outcomes["s0"].value == 0
+    assert "used up its" in run.outcomes["s19"].message
+
+
+def test_a_function_that_keeps_running_out_of_memory_is_not_called_again():
+    run = _run("def hog(i):\n    return bytearray(1 << 40)\n",
+               calls=[Call(f"h{i}", "hog", (i,)) for i in range(4)])
+    assert [run.outcomes[f"h{i}"].exception for i in range(2)] == ["MemoryError"] * 2
+    assert "ran out of memory on 2 cases" in run.outcomes["h3"].message

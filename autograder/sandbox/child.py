@@ -9,8 +9,8 @@ Protocol
 --------
 The job file (JSON) holds ``cells`` (``index``, ``label``, ``source``), ``calls`` (``case_id``,
 ``function``, ``args`` and ``kwargs`` in the tagged format of ``wire.py``), ``cell_seconds``,
-``call_seconds``, ``value_bytes``, ``strikes`` (timeouts of one function after which its other
-calls are not made), ``sys_path``, ``results`` (the results file) and ``drop_to``
+``call_seconds``, ``value_bytes``, ``strikes`` (timeouts or memory errors of one function after
+which its other calls are not made), ``function_seconds`` (the time one function may use in all), ``sys_path``, ``results`` (the results file) and ``drop_to``
 (``[uid, gid]`` or ``null``). The child appends one JSON line per event to the results file::
 
     {"kind": "ready"}
@@ -31,6 +31,7 @@ import os
 import signal
 import sys
 import traceback
+import time
 import types
 
 MODULE_NAME = "submission"
@@ -68,6 +69,7 @@ class Runner:
         self.dumps = json.dumps
         self.write = os.write
         self.setitimer = signal.setitimer
+        self.clock = time.monotonic
         self.signal = signal.signal
         self.sigmask = signal.pthread_sigmask
         self.format_exception_only = traceback.format_exception_only
@@ -203,17 +205,27 @@ class Runner:
         for cell in self.job["cells"]:
             ok, message = self.run_cell(cell)
             self.emit({"kind": "cell", "index": cell["index"], "ok": ok, "message": message})
-        timeouts = {}
         strikes = int(self.job.get("strikes", 2))
+        budget = float(self.job.get("function_seconds", float("inf")))
+        timeouts, spent = {}, {}
         for call in self.job["calls"]:
             name = call["function"]
+            # A function that keeps timing out, running out of memory or running slowly must
+            # not use up the other functions' time.
             if timeouts.get(name, 0) >= strikes:
-                # A function that keeps timing out must not use up the other functions' time.
+                skip = f"not run: {name} already timed out or ran out of memory on {strikes} cases"
+            elif spent.get(name, 0.0) >= budget:
+                skip = f"not run: {name} used up its {budget:g} s"
+            else:
+                skip = None
+            if skip:
                 self.emit({"kind": "call", "case_id": call["case_id"], "status": "timeout",
-                           "message": f"not run: {name} already timed out on {strikes} cases"})
+                           "message": skip})
                 continue
+            started = self.clock()
             record = self.run_call(call)
-            if record.get("status") == "timeout":
+            spent[name] = spent.get(name, 0.0) + self.clock() - started
+            if record.get("status") == "timeout" or record.get("exception") == "MemoryError":
                 timeouts[name] = timeouts.get(name, 0) + 1
             self.emit(record)
         self.emit({"kind": "done"})

@@ -6,8 +6,9 @@ plus a grace period). A child that dies or hangs — signals ignored, clocks pat
 ``os._exit``, a segfault, a resource limit — is killed with everything it started, the item it
 was on is recorded as a crash or a timeout, and a new child runs what is left (without the cell
 that hung or crashed), all within ``Limits.wall_seconds``. A function that crashes or hangs on
-:data:`STRIKES` cases (counting the timeouts the child's own timer catches) is not called again,
-so one bad function costs that function only.
+:data:`STRIKES` cases (counting the timeouts the child's own timer catches, and memory errors),
+or that uses up its share of the wall time, is not called again, so one bad function costs that
+function only.
 
 Nothing from the child is trusted: the results file is read with a size cap, each line parsed as
 JSON and validated (unknown case ids and malformed lines are ignored with a note, the first answer
@@ -165,6 +166,10 @@ class _State:
         self.notes: list[str] = []
         self.output = _Output(limits.output_bytes)
         self.ignored = Counter()
+        functions = {call.function for call in calls}
+        #: The time one function may use in all: a share of the wall time, at least two calls' worth.
+        self.function_seconds = max(limits.call_seconds * STRIKES,
+                                    limits.wall_seconds / (len(functions) + 1))
 
     # -- the loop over launches -------------------------------------------------------------
     def run(self, backend: Backend) -> None:
@@ -287,6 +292,7 @@ class _State:
             "call_seconds": self.limits.call_seconds,
             "value_bytes": self.limits.value_bytes,
             "strikes": STRIKES,
+            "function_seconds": self.function_seconds,
             "results": spec.results_in_child,
             "sys_path": site_packages(),
             "front_path": [spec.kit_dir_in_child],

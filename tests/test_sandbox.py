@@ -150,10 +150,12 @@ def test_sys_exit_in_a_cell_ends_only_that_cell():
 
 def test_every_call_gets_an_outcome_when_the_time_runs_out():
     limits = Limits(wall_seconds=3, cell_seconds=2, call_seconds=1)
-    run = _run("def slow(i):\n    import time\n    time.sleep(0.9)\n    return i\n",
-               calls=[Call(f"s{i}", "slow", (i,)) for i in range(10)], limits=limits)
+    slow_cell = "import time\ntime.sleep(1.5)\ndef f(i):\n    return i\n"
+    run = _run(slow_cell, slow_cell, slow_cell,
+               calls=[Call(f"f{i}", "f", (i,)) for i in range(10)], limits=limits)
     assert len(run.outcomes) == 10
-    assert run.outcomes["s9"].status == "timeout" and "ran out" in run.outcomes["s9"].message
+    assert run.outcomes["f9"].status == "timeout" and "ran out" in run.outcomes["f9"].message
+    assert run.cells[2].message.endswith("ran out")
 
 
 def test_repeated_case_ids_are_refused():

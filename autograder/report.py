@@ -21,7 +21,7 @@ class CaseResult:
     Attributes
     ----------
     case_id : str
-        Stable id, ``"<function>/<label>"``, e.g. ``"clip_line/through-corner"``.
+        Stable id, ``"<function>/<label>"``, e.g. ``"clip_line/across"``.
     function : str
         The contract's function name.
     visible : bool

@@ -25,6 +25,7 @@ import numpy as np
 
 from . import ASSIGNMENTS, cases as case_tables
 from .cases import Case
+from .concepts import CONCEPTS, Concept, score as concept_score
 from .compare import Raised, compare
 from .diagnose import diagnose
 from .explain import explain
@@ -175,6 +176,32 @@ def _function_result(prepared: Prepared, function: str, outcomes: dict) -> Funct
                           explanation=explain(diagnosis) if diagnosis else None)
 
 
+def _concept_case_id(concept: Concept) -> str:
+    return f"{concept.name}/answer"
+
+
+def _concept_result(concept: Concept, outcome) -> FunctionResult:
+    """The credit of one concept question, read from the submission's variable.
+
+    The accepted answer is never shown: a wrong answer is told only that it is wrong.
+    """
+    if outcome.status == "ok":
+        earned = concept_score(concept, outcome.value)
+        status = "pass" if earned > 0 else "fail"
+        message = "" if earned > 0 else "not the right answer; see the question again"
+    elif outcome.status == "missing":
+        earned, status, message = 0.0, "missing", f"{concept.name} is not set"
+    else:
+        earned, status = 0.0, _FAILURE_STATUS.get(outcome.status, "error")
+        message = outcome.message or f"{concept.name} could not be read"
+    case = CaseResult(case_id=_concept_case_id(concept), function=concept.name, visible=True,
+                      inputs={}, expected=None,
+                      returned=outcome.value if outcome.status == "ok" else None,
+                      status=status, message=message)
+    return FunctionResult(function=concept.name, points=float(concept.points),
+                          score=float(earned), cases=[case])
+
+
 def _defined_names(program) -> set[str]:
     """Names the program defines at top level (functions, classes, assignments), read by ``ast``."""
     names: set[str] = set()
@@ -228,9 +255,12 @@ def grade_program(program, assignment: str, *, seed: int | None = None, limits=N
     from .sandbox import Call, Limits, run_program
 
     prepared = prepare(assignment, seed)
+    concepts = CONCEPTS.get(assignment, [])
     calls = [Call(c.case_id, c.function, c.args, c.kwargs) for c in prepared.cases]
+    calls += [Call(_concept_case_id(q), q.name, variable=True) for q in concepts]
     run = run_program(program, calls, limits or Limits(), confinement=confinement)
     functions = [_function_result(prepared, f, run.outcomes) for f in prepared.functions]
+    concept_results = [_concept_result(q, run.outcomes[_concept_case_id(q)]) for q in concepts]
     notes = list(program.notes)
     notes += [f"{cell.label} failed: {cell.message}" for cell in run.cells if not cell.ok]
     if all(c.status == "missing" for f in functions for c in f.cases):
@@ -238,7 +268,8 @@ def grade_program(program, assignment: str, *, seed: int | None = None, limits=N
         notes.append(other or f"None of the {assignment} assignment's functions "
                               f"({', '.join(prepared.functions)}) is defined.")
     notes += list(run.notes)
-    return AssignmentResult(assignment=assignment, functions=functions, notes=notes,
+    return AssignmentResult(assignment=assignment, functions=functions + concept_results,
+                            notes=notes,
                             confinement=run.confinement, seed=seed)
 
 
@@ -247,6 +278,8 @@ def unread_result(assignment: str, message: str, seed: int | None = None) -> Ass
     table = case_tables.load(assignment)
     functions = [FunctionResult(function=f, points=p, score=0.0)
                  for f, p in table.FUNCTIONS.items()]
+    functions += [FunctionResult(function=q.name, points=float(q.points), score=0.0)
+                  for q in CONCEPTS.get(assignment, [])]
     return AssignmentResult(assignment=assignment, functions=functions,
                             notes=[f"The submission could not be read: {message}"],
                             confinement="not run", seed=seed)

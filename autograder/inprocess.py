@@ -13,7 +13,10 @@ kit's own grader (:mod:`autograder.grade`) runs student code only in the sandbox
 from __future__ import annotations
 
 import builtins
+import contextlib
 import copy
+import io
+import warnings
 from typing import Callable
 
 from .grade import judge, prepare
@@ -52,15 +55,22 @@ def points(assignment: str, function_name: str, func: Callable, seed: int | None
     if function_name not in prepared.functions:
         raise KeyError(f"{function_name!r} is not a graded function of {assignment!r}")
     cases = prepared.by_function[function_name]
-    passed = 0
-    for case in cases:
-        args, kwargs = copy.deepcopy(case.args), copy.deepcopy(case.kwargs)
-        try:
-            value = func(*args, **kwargs)
-        except Exception as exc:  # an exception is an answer: right for bad input, else wrong
-            status, _, _, _ = judge(case, prepared.reference[case.case_id], "raised",
-                                    exception=_builtin_name(exc), message=str(exc))
-        else:
-            status, _, _, _ = judge(case, prepared.reference[case.case_id], "ok", value)
-        passed += status == "pass"
+    # nbgrader scores a test cell that wrote to stderr as 0, so a RuntimeWarning raised by the
+    # student's code on one case would cost the whole function; the kit's grader ignores it too.
+    with warnings.catch_warnings(), contextlib.redirect_stderr(io.StringIO()):
+        warnings.simplefilter("ignore")
+        passed = sum(_passes(func, case, prepared.reference[case.case_id]) for case in cases)
     return float(prepared.functions[function_name] * passed / len(cases))
+
+
+def _passes(func: Callable, case, reference) -> bool:
+    """Whether ``func`` answers ``case`` right (an exception is right only for bad input)."""
+    args, kwargs = copy.deepcopy(case.args), copy.deepcopy(case.kwargs)
+    try:
+        value = func(*args, **kwargs)
+    except Exception as exc:
+        status, _, _, _ = judge(case, reference, "raised", exception=_builtin_name(exc),
+                                message=str(exc))
+    else:
+        status, _, _, _ = judge(case, reference, "ok", value)
+    return status == "pass"

@@ -30,6 +30,7 @@ ROUND_TRIPS = {
     "float32-scalar": np.float32(0.5),
     "int64-scalar": np.int64(-4),
     "bool-scalar": np.bool_(True),
+    "set-of-names": frozenset({"x", "z"}),
 }
 
 
@@ -43,6 +44,8 @@ def _same(a, b):
         return isinstance(b, float) and math.isnan(b)
     if isinstance(a, (list, tuple)):
         return type(a) is type(b) and len(a) == len(b) and all(map(_same, a, b))
+    if isinstance(a, frozenset):
+        return type(b) is frozenset and a == b
     if isinstance(a, dict):
         return type(b) is dict and a.keys() == b.keys() and all(_same(a[k], b[k]) for k in a)
     return type(a) is type(b) and a == b
@@ -101,9 +104,10 @@ def test_a_lying_list_subclass_is_sent_as_its_real_items():
     np.zeros(2, dtype=[("x", float)]),
     b"bytes",
     object(),
-    {1, 2},
+    {1, object()},
     lambda: 0,
-], ids=["object-array", "string-array", "structured-array", "bytes", "object", "set", "function"])
+], ids=["object-array", "string-array", "structured-array", "bytes", "object",
+        "set-with-an-object", "function"])
 def test_values_that_are_not_plain_data_are_refused_with_their_type(value):
     with pytest.raises(wire.WireError, match=r"\S"):
         wire.dumps(value)
@@ -164,3 +168,7 @@ def test_messages_that_are_not_tagged_plain_data_are_rejected(text):
 def test_decoding_never_yields_an_object_array():
     value = wire.loads('{"__ndarray__": [[1, 2]], "dtype": "int64", "shape": [1, 2]}')
     assert value.dtype == np.int64 and value.shape == (1, 2)
+
+
+def test_a_set_arrives_as_a_frozenset():
+    assert wire.loads(wire.dumps({"x", "z"})) == frozenset({"x", "z"})

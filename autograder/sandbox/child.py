@@ -166,11 +166,15 @@ class Runner:
         except Exception as exc:
             record.update(status="bad-value", message=f"the grader's arguments: {exc}")
             return record
-        function = self.namespace.get(call["function"])
-        if function is None:
+        if call["function"] not in self.namespace:
             record.update(status="missing", message=f"{call['function']} is not defined")
             return record
-        if not callable(function):
+        function = self.namespace[call["function"]]
+        if call.get("variable"):
+            # A concept answer: the variable's value itself; encoding it may run student code
+            # (a hostile __iter__), so it is timed like a call.
+            function = (lambda value: lambda: value)(function)
+        elif not callable(function):
             record.update(status="missing",
                           message=f"{call['function']} is not a function")
             return record

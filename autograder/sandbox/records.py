@@ -20,14 +20,18 @@ class Call:
     function : str
         Name of the function in the submission's namespace.
     args, kwargs
-        Plain data: int, float (nan and inf included), bool, None, str, list, tuple, dict and
-        NumPy arrays of numeric or boolean dtype.
+        Plain data: int, float (nan and inf included), bool, None, str, list, tuple, set, dict
+        and NumPy arrays of numeric or boolean dtype.
+    variable : bool
+        Read ``function`` as a module-level variable instead of calling it (the concept
+        questions' answers, e.g. ``GIMBAL_LOCK_AXES``); ``args`` and ``kwargs`` are unused.
     """
 
     case_id: str
     function: str
     args: tuple = ()
     kwargs: dict = field(default_factory=dict)
+    variable: bool = False
 
 
 @dataclass

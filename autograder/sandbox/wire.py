@@ -54,7 +54,7 @@ MAX_INT_DIGITS = 400
 #: The dtype kinds that arrays and NumPy scalars may have: bool, signed, unsigned, float, complex.
 ARRAY_KINDS = "biufc"
 _NONFINITE = {"nan": math.nan, "inf": math.inf, "-inf": -math.inf}
-_TAGS = ("__float__", "__complex__", "__tuple__", "__dict__", "__scalar__", "__ndarray__")
+_TAGS = ("__float__", "__complex__", "__tuple__", "__set__", "__dict__", "__scalar__", "__ndarray__")
 
 
 class WireError(ValueError):
@@ -166,6 +166,11 @@ def _encode(value, depth: int, budget: _Budget):
     if issubclass(cls, tuple):
         items = [tuple.__getitem__(value, i) for i in range(tuple.__len__(value))]
         return {"__tuple__": [_encode(item, depth - 1, budget) for item in items]}
+    if issubclass(cls, (set, frozenset)):
+        # A concept answer may be a set of names ({"x", "z"}); it travels as a tagged list.
+        base = set if issubclass(cls, set) else frozenset
+        items = list(base.__iter__(value))
+        return {"__set__": [_encode(item, depth - 1, budget) for item in items]}
     if issubclass(cls, dict):
         pairs = list(dict.items(value))
         return {"__dict__": [[_encode(k, depth - 1, budget), _encode(v, depth - 1, budget)]
@@ -261,6 +266,11 @@ def _decode_tag(data: dict, depth: int, budget: _Budget):
         return _decode_complex(data)
     if keys == {"__tuple__"} and isinstance(data["__tuple__"], list):
         return tuple(_decode(item, depth - 1, budget) for item in data["__tuple__"])
+    if keys == {"__set__"} and isinstance(data["__set__"], list):
+        try:
+            return frozenset(_decode(item, depth - 1, budget) for item in data["__set__"])
+        except TypeError as exc:
+            raise WireError("an unhashable set member") from exc
     if keys == {"__dict__"} and isinstance(data["__dict__"], list):
         result = {}
         for pair in data["__dict__"]:

@@ -66,22 +66,22 @@ EXPLANATIONS: dict[str, tuple[str, str]] = {
     "scalar-first": (
         "Your quaternions are laid out as [w, x, y, z]. The kit, like the slides, puts the "
         "scalar last: [x, y, z, w].",
-        "Lecture 7 · Quaternions § Quaternions",
+        "Lecture 7 · Quaternions § Hamilton's numbers",
     ),
     "full-angle": (
         "Your quaternion turns twice as far as it should: θ is used where θ/2 belongs. The unit "
         "quaternion of a turn θ about n is (sin(θ/2) n, cos(θ/2)).",
-        "Lecture 7 · Quaternions § The half angle",
+        "Lecture 7 · Quaternions § Unit quaternions and the half angle",
     ),
     "multiply-order": (
         "You multiply the quaternions in the other order. q1 q2 means: rotate by q2 first, then "
         "by q1 — and quaternion products do not commute (i j = k, j i = −k).",
-        "Lecture 7 · Quaternions § Quaternion multiplication",
+        "Lecture 7 · Quaternions § Multiplication composes rotations",
     ),
     "not-normalized": (
         "Your result should have length 1 but doesn't: normalise it (only unit quaternions, "
         "unit axes and orthonormal matrices describe rotations).",
-        "Lecture 7 · Quaternions § Only a unit quaternion encodes a rotation",
+        "Lecture 7 · Quaternions § Unit quaternions and the half angle",
     ),
     "trace-only": (
         "Your matrix-to-quaternion starts from the trace alone, which fails near half turns "
@@ -102,18 +102,18 @@ EXPLANATIONS: dict[str, tuple[str, str]] = {
     "long-path": (
         "Your interpolation takes the longer way round. q and −q are the same orientation: "
         "when q0 · q1 < 0, negate q1 first.",
-        "Lecture 8 · Interpolating orientations § The shorter way",
+        "Lecture 8 · Interpolating orientations § The shortest of the two arcs",
     ),
     "lerp-not-slerp": (
         "Your path is right but its speed is not constant: that is normalised lerp, which "
         "speeds up in the middle. Slerp weights q0 and q1 by sin((1 − t)Ω)/sin Ω and "
         "sin(tΩ)/sin Ω.",
-        "Lecture 8 · Interpolating orientations § Slerp",
+        "Lecture 8 · Interpolating orientations § Slerp: constant speed on the great circle",
     ),
     "no-small-angle-guard": (
         "Your slerp gives NaN or blows up when the two orientations (nearly) coincide: sin Ω is "
         "then about 0. Fall back to (normalised) lerp for tiny Ω.",
-        "Lecture 8 · Interpolating orientations § Slerp",
+        "Lecture 8 · Interpolating orientations § Slerp: constant speed on the great circle",
     ),
 }
 

@@ -24,7 +24,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["CONCEPTS", "Concept", "find", "points_for", "score"]
+__all__ = ["CONCEPTS", "Concept", "answer_source", "find", "points_for", "score"]
 
 #: Ways a concept's answer is read. ``choice``: one letter of a multiple-choice question, case and
 #: surrounding spaces ignored. ``axes``: a set of axis names (a set, list, tuple or string such as
@@ -231,3 +231,28 @@ def points_for(assignment: str, name: str, value: Any) -> float:
     the partial credit nbgrader records.
     """
     return score(find(assignment, name), value)
+
+
+def _literal(concept: Concept) -> str:
+    """The first accepted answer of ``concept`` as Python source."""
+    answer = concept.accepted[0]
+    if concept.kind == "axes":
+        return "{" + ", ".join(repr(name) for name in sorted(answer)) + "}"
+    if concept.kind == "quaternion":
+        return repr([float(x) for x in answer])
+    return repr(answer)
+
+
+def answer_source(assignment: str) -> str:
+    """Python lines that set every concept variable of ``assignment`` to an accepted answer.
+
+    The reference answer to the concept questions, as a module would give it (the instructor's
+    solution notebook sets the same variables in its solution cells).
+
+    Examples
+    --------
+    >>> print(answer_source("euler"))
+    GIMBAL_LOCK_AXES = {'x', 'z'}
+    GIMBAL_LOCK_FREEDOM = 2.0
+    """
+    return "\n".join(f"{q.name} = {_literal(q)}" for q in CONCEPTS.get(assignment, []))

@@ -11,6 +11,7 @@ import pytest
 from autograder import ASSIGNMENTS
 from autograder import cases as case_tables
 from autograder.cli import main
+from autograder.concepts import CONCEPTS, answer_source
 from examples import corpus
 
 REPO = Path(__file__).resolve().parents[1]
@@ -37,9 +38,16 @@ def _stub(assignment: str) -> str:
                        for f in table.FUNCTIONS)
 
 
+def _graded(assignment: str) -> dict[str, float]:
+    """Every graded name of ``assignment`` (functions and concept questions) -> its points."""
+    graded = dict(case_tables.load(assignment).FUNCTIONS)
+    graded.update({q.name: q.points for q in CONCEPTS[assignment]})
+    return graded
+
+
 def _check_gradescope(results: dict, assignment: str) -> None:
     assert TOP_FIELDS <= set(results)
-    functions = case_tables.load(assignment).FUNCTIONS
+    functions = _graded(assignment)
     for entry in results["tests"]:
         assert TEST_FIELDS <= set(entry)
         assert entry["visibility"] in VISIBILITIES
@@ -90,7 +98,7 @@ def test_failed_cases_show_inputs_expected_returned_and_error(tmp_path):
 
 
 def test_a_notebook_submission_is_graded_like_the_module(tmp_path):
-    source = corpus.correct("slerp")[1].source
+    source = corpus.correct("slerp")[1].source + "\n" + answer_source("slerp") + "\n"
     notebook = tmp_path / "slerp.ipynb"
     nbformat.write(corpus.as_notebook(source), notebook)
     status, results = _grade(tmp_path, "slerp", notebook)

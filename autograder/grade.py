@@ -18,7 +18,7 @@ from __future__ import annotations
 import ast
 import functools
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -258,7 +258,10 @@ def grade_program(program, assignment: str, *, seed: int | None = None, limits=N
     concepts = CONCEPTS.get(assignment, [])
     calls = [Call(c.case_id, c.function, c.args, c.kwargs) for c in prepared.cases]
     calls += [Call(_concept_case_id(q), q.name, variable=True) for q in concepts]
-    run = run_program(program, calls, limits or Limits(), confinement=confinement)
+    # nbgrader's test cells hold the instructor's tests for stock nbgrader (in the source
+    # notebook they import the grader itself); the kit grades the functions on its own.
+    student_code = replace(program, cells=[c for c in program.cells if not c.autograder_tests])
+    run = run_program(student_code, calls, limits or Limits(), confinement=confinement)
     functions = [_function_result(prepared, f, run.outcomes) for f in prepared.functions]
     concept_results = [_concept_result(q, run.outcomes[_concept_case_id(q)]) for q in concepts]
     notes = list(program.notes)

@@ -70,11 +70,16 @@ class Cell:
     label : str
         How messages name it: ``"cell 7"`` (1-based, as a student counts), ``"cell 7
         (clip-line)"`` with the nbgrader ``grade_id``, or ``"module"``.
+    autograder_tests : bool
+        The cell is one of nbgrader's autograder-test cells (``grade`` and not ``solution`` in
+        its nbgrader metadata): the instructor's tests for stock nbgrader, not the student's
+        code. The kit's grader does not run it; it grades the functions itself.
     """
 
     index: int
     source: str
     label: str
+    autograder_tests: bool = False
 
 
 @dataclass
@@ -217,7 +222,7 @@ def _notebook_program(text: str) -> Program:
         label = _label(index, cell)
         python, cell_notes = plain_python(source, label)
         notes.extend(cell_notes)
-        cells.append(Cell(index, python, label))
+        cells.append(Cell(index, python, label, _is_autograder_tests(cell)))
     metadata = dict(notebook.get("metadata", {}))
     return Program(cells, "notebook", notes, metadata)
 
@@ -257,6 +262,11 @@ def _cells_readable(notebook) -> bool:
 
 def _joined(source) -> str:
     return "".join(source) if isinstance(source, list) else str(source)
+
+
+def _is_autograder_tests(cell) -> bool:
+    nbgrader = cell.get("metadata", {}).get("nbgrader", {}) or {}
+    return bool(nbgrader.get("grade")) and not nbgrader.get("solution")
 
 
 def _label(index: int, cell) -> str:

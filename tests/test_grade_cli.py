@@ -164,3 +164,12 @@ def test_the_command_runs_as_a_module(tmp_path):
     assert completed.returncode == 0, completed.stderr
     data = json.loads(results.read_text())
     assert data["score"] == pytest.approx(data["max_score"]) and data["extra_data"]["seed"] == 5
+
+
+@pytest.mark.parametrize("assignment", ASSIGNMENTS)
+def test_the_instructors_source_notebook_gets_full_marks_without_running_its_test_cells(
+        tmp_path, assignment):
+    notebook = Path(__file__).resolve().parents[1] / "assignments" / assignment / f"{assignment}.ipynb"
+    status, results = _grade(tmp_path, assignment, notebook)
+    assert status == 0 and results["score"] == pytest.approx(results["max_score"])
+    assert "failed" not in results["output"]

@@ -90,8 +90,8 @@ def test_a_missing_function_is_missing():
 
 
 def test_a_value_that_is_not_plain_data_is_a_bad_value():
-    run = _run("def f():\n    return {1, 2}\n", calls=[Call("f", "f")])
-    assert run.outcomes["f"].status == "bad-value" and "set" in run.outcomes["f"].message
+    run = _run("def f():\n    return {1, object()}\n", calls=[Call("f", "f")])
+    assert run.outcomes["f"].status == "bad-value" and "object" in run.outcomes["f"].message
 
 
 def test_a_call_that_runs_too_long_times_out_and_the_next_one_runs():

@@ -44,6 +44,8 @@ HOSTILE_DIR = HERE / "submissions" / "hostile"
 KINDS_FILE = "class_kinds.json"
 #: Kinds of hand-in. ``buggy:<name>`` and ``hostile:<name>`` name a corpus submission.
 PLAIN_KINDS = ("correct", "blank", "corrupt", "missing")
+#: The correct implementation a plain ``correct`` hand-in uses; the class cycles through all.
+DEFAULT_STYLE = "vectorised"
 #: Partly right notebooks beyond one per catalogued misconception, per assignment.
 EXTRA_PARTIAL = 3
 
@@ -139,7 +141,7 @@ def plan(roster: dict) -> dict[str, dict[str, Handin]]:
     misconception, one blank release notebook, a few more partly right ones, and the rest full
     marks. Timestamps fall in the day before the due date, or after it for the roster's late ones.
     """
-    from examples.corpus import buggy
+    from examples.corpus import buggy, correct
 
     seed = roster["seed"]
     students = list(roster["students"])
@@ -176,7 +178,9 @@ def plan(roster: dict) -> dict[str, dict[str, Handin]]:
         rng.shuffle(free)
         if len(queue) > len(free):
             raise ValueError(f"{assignment}: {len(queue)} kinds of hand-in for {len(free)} students")
-        kinds = dict(zip(free, queue + ["correct"] * (len(free) - len(queue))))
+        styles = [s.name for s in correct(assignment)]
+        full_marks = [f"correct:{styles[n % len(styles)]}" for n in range(len(free) - len(queue))]
+        kinds = dict(zip(free, queue + full_marks))
         kinds.update({s: k for (s, a), k in special.items() if a == assignment})
         for student in students:
             kind = kinds[student]
@@ -198,23 +202,20 @@ def _solution_ids(nb) -> list[str]:
             if c.metadata.get("nbgrader", {}).get("solution")]
 
 
-def fill_release(release_nb, source: str, answer_concepts: bool = True):
-    """The release notebook with a student's module ``source`` put into its solution cells.
+def _place(source: str, ids: set[str]) -> tuple[dict[str, list[str]], list[str]]:
+    """The module's top-level blocks by the solution cell they go to, and the preamble.
 
-    Each top-level ``def name`` goes into the solution cell whose grade id is ``name`` (so a
-    later stub never replaces it); each ``NAME = ...`` of a concept question into that question's
-    cell; everything else (imports, helpers, module-level statements) at the top of the first
-    solution cell, where a student who wrote one module would have put it. Concept questions the
-    source does not answer get the accepted answer when ``answer_concepts``, else keep the stub.
+    Returns
+    -------
+    (placed, preamble)
+        ``placed`` maps a grade id to its blocks in source order; ``preamble`` holds the blocks
+        for the top of the first solution cell.
     """
-    from autograder.concepts import CONCEPTS
-    from autograder.notebook_sync import concept_answer_literal
-
-    nb = nbformat.from_dict(json.loads(json.dumps(release_nb)))
-    ids = _solution_ids(nb)
     lines = source.splitlines(keepends=True)
     placed: dict[str, list[str]] = {}
-    rest: list[str] = []
+    preamble: list[str] = []
+    waiting: list[str] = []  # blocks that use a graded name, for the next graded block's cell
+    last = None
     for node in ast.parse(source).body:
         start = (node.decorator_list[0].lineno if getattr(node, "decorator_list", None)
                  else node.lineno) - 1
@@ -226,9 +227,48 @@ def fill_release(release_nb, source: str, answer_concepts: bool = True):
               and isinstance(node.targets[0], ast.Name) and node.targets[0].id in ids):
             target = node.targets[0].id
         if target:
-            placed.setdefault(target, []).append(text)
+            placed.setdefault(target, []).extend(waiting + [text])
+            waiting = []
+            last = target
+            continue
+        uses = {n.id for n in ast.walk(node) if isinstance(n, ast.Name)} & set(placed)
+        if uses and not isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef,
+                                          ast.ClassDef)):
+            waiting.append(text)
         else:
-            rest.append(text)
+            preamble.append(text)
+    if waiting:
+        placed[last].extend(waiting)
+    return placed, preamble
+
+
+def solved_cells(source_nb) -> dict[str, str]:
+    """The instructor's solution of every solution cell of a source notebook, by grade id."""
+    return {c.metadata["nbgrader"]["grade_id"]: c.source for c in source_nb.cells
+            if c.metadata.get("nbgrader", {}).get("solution")}
+
+
+def fill_release(release_nb, source: str, answer_concepts: bool = True,
+                 solved: dict[str, str] | None = None):
+    """The release notebook with a student's module ``source`` put into its solution cells.
+
+    Each top-level ``def name`` goes into the solution cell whose grade id is ``name`` (so a
+    later stub never replaces it); each ``NAME = ...`` of a concept question into that question's
+    cell; everything else (imports, helpers, module-level statements) at the top of the first
+    solution cell, where a student who wrote one module would have put it, except a statement
+    that uses a graded function (``_radians = matrix_to_euler`` before a redefinition), which
+    stays with that function's cell in the module's order. Concept questions the
+    source does not answer get the accepted answer when ``answer_concepts``, else keep the stub.
+    The other solution cells the source does not fill (the step exercises, such as
+    ``clip_left``, that no grader scores) take their text from ``solved`` (grade id -> source,
+    see :func:`solved_cells`) when given, as a student who did every exercise would.
+    """
+    from autograder.concepts import CONCEPTS
+    from autograder.notebook_sync import concept_answer_literal
+
+    nb = nbformat.from_dict(json.loads(json.dumps(release_nb)))
+    ids = _solution_ids(nb)
+    placed, rest = _place(source, set(ids))
     concepts = {c.name: c for assignment in CONCEPTS.values() for c in assignment}
     for cell in nb.cells:
         grade_id = cell.metadata.get("nbgrader", {}).get("grade_id")
@@ -237,6 +277,8 @@ def fill_release(release_nb, source: str, answer_concepts: bool = True):
         body = placed.get(grade_id)
         if body is None and grade_id in concepts and answer_concepts:
             body = [f"{grade_id} = {concept_answer_literal(concepts[grade_id])}\n"]
+        elif body is None and grade_id not in concepts and solved and grade_id in solved:
+            body = [solved[grade_id]]
         if grade_id == ids[0] and rest:
             body = rest + ["\n\n"] + (body or [cell.source + "\n"])
         if body is not None:
@@ -248,11 +290,19 @@ def _source_of(kind: str, assignment: str) -> str:
     from examples.corpus import buggy, correct
 
     if kind == "correct":
-        return correct(assignment).source
+        kind = f"correct:{DEFAULT_STYLE}"
     name = kind.split(":", 1)[1]
+    if kind.startswith("correct:"):
+        return next(s for s in correct(assignment) if s.name == name).source
     if kind.startswith("buggy:"):
         return next(s for s in buggy(assignment) if s.name == name).source
     return (HOSTILE_DIR / name).read_text(encoding="utf-8")
+
+
+def _source_notebook(release: Path, assignment: str):
+    """The instructor's notebook of the course whose release notebook is ``release``."""
+    root = release.parents[2]
+    return nbformat.read(str(root / "source" / assignment / f"{assignment}.ipynb"), as_version=4)
 
 
 def handin_bytes(handin: Handin, release: Path) -> bytes | None:
@@ -268,7 +318,8 @@ def handin_bytes(handin: Handin, release: Path) -> bytes | None:
         return text[: len(text) // 2].encode()
     if kind.startswith("hostile:") and kind.endswith(".ipynb"):
         return (HOSTILE_DIR / kind.split(":", 1)[1]).read_bytes()
-    nb = fill_release(release_nb, _source_of(kind, handin.assignment))
+    nb = fill_release(release_nb, _source_of(kind, handin.assignment),
+                      solved=solved_cells(_source_notebook(release, handin.assignment)))
     return nbformat.writes(nb).encode()
 
 

@@ -6,6 +6,12 @@ capabilities, an unprivileged user) with CPU, memory, process, file-size, output
 limits; where bubblewrap does not work it falls back to resource limits alone and says so in
 :attr:`SandboxRun.notes`. Only plain data comes back (:mod:`autograder.sandbox.wire`).
 
+A grader that grades many submissions starts a fork server once (:func:`start_fork_server`, or
+``with ForkServer() as server:`` and ``run_program(..., server=server)``): one long-lived sandbox
+whose warm interpreter forks each run's child, as confined as a fresh one, in a few
+milliseconds instead of half a second (:mod:`autograder.sandbox.forkserver` says what the
+children share and why that is safe).
+
 Example
 -------
 >>> from autograder.notebook import Cell, Program
@@ -15,9 +21,12 @@ Example
 42
 """
 
+from .forkserver import (ForkServer, ForkServerUnavailable, current_fork_server,
+                         start_fork_server, stop_fork_server)
 from .limits import Limits
 from .records import CALL_STATUSES, Call, CallOutcome, CellReport, SandboxRun
 from .run import run_program
 
-__all__ = ["CALL_STATUSES", "Call", "CallOutcome", "CellReport", "Limits", "SandboxRun",
-           "run_program"]
+__all__ = ["CALL_STATUSES", "Call", "CallOutcome", "CellReport", "ForkServer",
+           "ForkServerUnavailable", "Limits", "SandboxRun", "current_fork_server", "run_program",
+           "start_fork_server", "stop_fork_server"]

@@ -1,7 +1,8 @@
 """The runner inside the confined child: run a submission's cells, then call its functions.
 
 This file runs in a fresh interpreter (``python -I -S child.py JOB``) inside the sandbox, beside a
-read-only copy of ``wire.py``. It imports only the standard library, NumPy and that copy, never
+read-only copy of ``wire.py``, or in a child forked by the fork server (``zygote.py``), which
+calls :func:`run_job` after it has confined the child. It imports only the standard library, NumPy and that copy, never
 :mod:`autograder`. Nothing it writes is trusted: the parent treats every line as the submission's
 own claim, validates it and decodes it as plain data.
 
@@ -59,10 +60,8 @@ def _drop_privileges(drop_to):
 class Runner:
     """One job: the results file, the timer, and the submission's module."""
 
-    def __init__(self, job):
+    def __init__(self, job, wire):
         import numpy  # noqa: F401  (imported before student code, so a failure here is ours)
-
-        import wire
 
         self.job = job
         self.wire = wire
@@ -235,19 +234,39 @@ class Runner:
         self.emit({"kind": "done"})
 
 
-def main(argv):
-    with open(argv[1], encoding="utf-8") as handle:
-        job = json.load(handle)
-    _drop_privileges(job.get("drop_to"))
-    here = os.path.dirname(os.path.abspath(__file__))
-    sys.path[:0] = [here]
-    sys.path.extend(job.get("sys_path", []))
+def enter(job, here):
+    """Put the job's folders on ``sys.path`` and import the runner's ``wire``; idempotent.
+
+    Returns the runner's copy of the wire module, kept as ``_rotkit_wire`` (not ``wire``): it
+    is not the submission's business. The fork server calls this once before it forks, so that
+    its children find everything already imported.
+    """
+    for folder in job.get("sys_path", []):
+        if folder not in sys.path:
+            sys.path.append(folder)
+    wire = sys.modules.get("_rotkit_wire")
+    if wire is None:
+        sys.path[:0] = [here]
+        try:
+            import wire
+        finally:
+            sys.path.remove(here)
+        sys.modules["_rotkit_wire"] = sys.modules.pop("wire")
+    for folder in reversed(job.get("front_path", [])):
+        if folder not in sys.path:
+            sys.path.insert(0, folder)
+    return wire
+
+
+def run_job(job, here):
+    """Run one job (cells, then calls) as the current, already unprivileged process; never returns.
+
+    Shared by both entry points: :func:`main` (a fresh interpreter per submission) and the fork
+    server's children (``zygote.py``), which become the run's uid before they read the job.
+    """
+    wire = enter(job, here)
     os.chdir(job.get("cwd", "/tmp"))
-    runner = Runner(job)
-    sys.path.remove(here)
-    # The runner's copy of the wire module is not the submission's business.
-    sys.modules["_rotkit_wire"] = sys.modules.pop("wire")
-    sys.path[:0] = job.get("front_path", [])
+    runner = Runner(job, wire)
     sys.argv = [MODULE_NAME]
     runner.run()
     try:
@@ -257,6 +276,13 @@ def main(argv):
         pass
     # Skip atexit handlers and non-daemon threads the submission may have left behind.
     os._exit(0)
+
+
+def main(argv):
+    with open(argv[1], encoding="utf-8") as handle:
+        job = json.load(handle)
+    _drop_privileges(job.get("drop_to"))
+    run_job(job, os.path.dirname(os.path.abspath(__file__)))
 
 
 if __name__ == "__main__":

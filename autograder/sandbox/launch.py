@@ -98,7 +98,8 @@ def runtime() -> Runtime:
     here = Path(__file__).resolve().parent
     (root / "runner").mkdir()
     shutil.copyfile(here / "child.py", root / "runner" / "child.py")
-    shutil.copyfile(here / "wire.py", root / "runner" / "wire.py")
+    for name in ("wire.py", "zygote.py", "limits.py"):
+        shutil.copyfile(here / name, root / "runner" / name)
     from autograder.student_files import copy_student_package
 
     copy_student_package(root / "kit")
@@ -312,8 +313,36 @@ class Backend:
     def notes(self) -> list[str]:
         return []
 
+    def job_parent(self) -> Path | None:
+        """Where the job folders of this backend's launches go (``None``: the system's temp)."""
+        return None
+
     def build(self, job_dir: Path, limits: Limits) -> Launch:  # pragma: no cover - abstract
         raise NotImplementedError
+
+    def start(self, spec: Launch, job_dir: Path, limits: Limits):
+        """Start the child of one launch; a :class:`subprocess.Popen` or alike."""
+        return subprocess.Popen(
+            spec.argv, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+            stderr=subprocess.STDOUT, preexec_fn=spec.preexec, start_new_session=True,
+            cwd=spec.cwd, env=dict(CHILD_ENV), close_fds=True)
+
+    def stop(self, proc, notes: list[str]) -> None:
+        """Kill the child, its session and (as root) every process of the run's uid."""
+        for target in (lambda: os.killpg(proc.pid, signal.SIGKILL),
+                       lambda: proc.kill()):
+            try:
+                target()
+            except OSError:
+                pass
+        try:
+            proc.wait(timeout=5)
+        except subprocess.TimeoutExpired:
+            notes.append("The submission's process could not be stopped in 5 s.")
+        if self.uid is not None:
+            alive = kill_uid(self.uid)
+            if alive:
+                notes.append(f"{len(alive)} processes of the submission outlived it.")
 
 
 def _bwrap() -> str | None:
@@ -331,7 +360,13 @@ class Bubblewrap(Backend):
         self.privileged = privileged
         self.name = "bubblewrap-root" if privileged else "bubblewrap-userns"
 
-    def argv(self, job_dir: Path | None, limits: Limits, command: list[str]) -> list[str]:
+    def argv(self, job_dir: Path | None, limits: Limits, command: list[str], *,
+             caps: tuple = (), binds: list = ()) -> list[str]:
+        """Bubblewrap's command line for ``command``.
+
+        ``caps`` are added to the two a privileged sandbox keeps, and ``binds`` (tuples of
+        bubblewrap arguments) are added to the filesystem: the fork server's sandbox needs both.
+        """
         bwrap = _bwrap()
         if bwrap is None:
             raise FileNotFoundError("bwrap")
@@ -341,6 +376,8 @@ class Bubblewrap(Backend):
         if self.privileged:
             # The runner needs these two only to become self.uid; then it holds no capability.
             args += ["--cap-drop", "ALL", "--cap-add", "CAP_SETUID", "--cap-add", "CAP_SETGID"]
+            for cap in caps:
+                args += ["--cap-add", cap]
         else:
             args += ["--unshare-user", "--disable-userns", "--cap-drop", "ALL"]
         args += ["--clearenv"]
@@ -370,6 +407,8 @@ class Bubblewrap(Backend):
         if job_dir is not None:
             args += ["--ro-bind", str(job_dir), JOB_MOUNT,
                      "--bind", str(job_dir / "results.jsonl"), f"{JOB_MOUNT}/results.jsonl"]
+        for bind in binds:
+            args += list(bind)
         args += ["--proc", "/proc", "--dev", "/dev",
                  "--perms", "1777", "--size", str(limits.tmp_bytes), "--tmpfs", "/tmp",
                  "--chdir", "/tmp", "--"]
@@ -479,6 +518,41 @@ class RlimitsOnly(Backend):
             runner_dir_in_child=str(rt.runner_dir), kit_dir_in_child=str(rt.kit_dir),
             drop_to=None, child_cwd=str(work),
         )
+
+
+class ForkServerBackend(Backend):
+    """A child forked by a running :class:`autograder.sandbox.forkserver.ForkServer`.
+
+    The server's sandbox is built like :class:`Bubblewrap`'s (privileged); the job folder is made
+    under the server's ``jobs_root`` and appears at ``/job`` in the child, as with bubblewrap.
+    """
+
+    name = "forkserver"
+    confinement = "bubblewrap"
+
+    def __init__(self, server, uid: int, lock: int | None):
+        super().__init__(uid, lock)
+        self.server = server
+
+    def job_parent(self) -> Path | None:
+        return self.server.jobs_root
+
+    def build(self, job_dir: Path, limits: Limits) -> Launch:
+        return Launch(
+            argv=[], preexec=None, cwd="/",
+            job_in_child=f"{JOB_MOUNT}/job.json",
+            results_in_child=f"{JOB_MOUNT}/results.jsonl",
+            runner_dir_in_child=f"{RUNTIME_MOUNT}/runner",
+            kit_dir_in_child=f"{RUNTIME_MOUNT}/kit",
+            drop_to=None,
+            child_cwd="/tmp",
+        )
+
+    def start(self, spec: Launch, job_dir: Path, limits: Limits):
+        return self.server.spawn(job_dir.name, self.uid, limits)
+
+    def stop(self, proc, notes: list[str]) -> None:
+        proc.stop(notes)
 
 
 _PROBED: dict[str, str | None] = {}

@@ -95,6 +95,10 @@ class SandboxRun:
         The unprivileged uid the child ran as (when the grader is root), else ``None``.
     seconds : float
         Wall time of the run.
+    backend : str
+        How the child was started: ``"forkserver"``, ``"bubblewrap-root"``,
+        ``"bubblewrap-userns"`` or ``"rlimits"`` (the last one used, when a fork server that
+        died was replaced).
     """
 
     outcomes: dict[str, CallOutcome]
@@ -104,3 +108,4 @@ class SandboxRun:
     notes: list[str] = field(default_factory=list)
     uid: int | None = None
     seconds: float = 0.0
+    backend: str = ""

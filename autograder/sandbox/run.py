@@ -24,7 +24,6 @@ import select
 import shutil
 import signal
 import stat
-import subprocess
 import tempfile
 import time
 from collections import Counter
@@ -33,7 +32,7 @@ from pathlib import Path
 from typing import Sequence
 
 from . import wire
-from .launch import CHILD_ENV, Backend, choose_backend, kill_uid, site_packages
+from .launch import Backend, Bubblewrap, choose_backend, site_packages
 from .limits import Limits
 from .records import CALL_STATUSES, Call, CallOutcome, CellReport, SandboxRun
 
@@ -63,7 +62,7 @@ _SIGNAL_WORDS = {
 
 
 def run_program(program, calls: Sequence[Call], limits: Limits = Limits(), *,
-                confinement: str = "auto") -> SandboxRun:
+                confinement: str = "auto", server=None) -> SandboxRun:
     """Run ``program`` in a confined child and make each of ``calls`` there.
 
     Parameters
@@ -76,7 +75,12 @@ def run_program(program, calls: Sequence[Call], limits: Limits = Limits(), *,
     confinement : {"auto", "bubblewrap", "rlimits"}
         ``"auto"`` uses bubblewrap where it works and otherwise falls back to resource limits
         with a loud note; ``"bubblewrap"`` raises ``RuntimeError`` where it does not work;
-        ``"rlimits"`` forces the fallback (for tests).
+        ``"rlimits"`` forces the fallback (for tests). With ``"auto"``, the process's fork
+        server (:func:`autograder.sandbox.start_fork_server`) is used while one runs.
+    server : ForkServer, optional
+        Fork the child from this fork server (with ``"auto"`` or ``"bubblewrap"``). Should the
+        server die or stop answering, the run goes on with a fresh server and, failing that,
+        with a per-submission sandbox; a note says so.
 
     Returns
     -------
@@ -89,11 +93,11 @@ def run_program(program, calls: Sequence[Call], limits: Limits = Limits(), *,
     if len(set(ids)) != len(ids):
         duplicated = sorted({i for i in ids if ids.count(i) > 1})
         raise ValueError(f"case ids must be unique; repeated: {duplicated[:5]}")
-    backend, notes = choose_backend(confinement, limits)
+    backend, notes = _backend(confinement, limits, server)
     state = _State(program, calls, limits, started + limits.wall_seconds)
     state.notes.extend(backend.notes() + notes)
     try:
-        state.run(backend)
+        backend = state.run(backend)
     finally:
         backend.release()
     return SandboxRun(
@@ -105,7 +109,28 @@ def run_program(program, calls: Sequence[Call], limits: Limits = Limits(), *,
         notes=state.notes,
         uid=backend.uid,
         seconds=time.monotonic() - started,
+        backend=backend.name,
     )
+
+
+def _backend(confinement: str, limits: Limits, server) -> tuple[Backend, list[str]]:
+    """The fork server's backend when one is given or runs (see :func:`run_program`)."""
+    from .forkserver import ForkServerUnavailable, ZygoteLost, current_fork_server
+
+    if server is not None and confinement not in ("auto", "bubblewrap"):
+        raise ValueError(f"a fork server confines with bubblewrap, not {confinement!r}")
+    if server is None and confinement == "auto":
+        server = current_fork_server()
+    if server is not None:
+        try:
+            return server.backend(), []
+        except (ForkServerUnavailable, ZygoteLost) as exc:
+            if confinement == "bubblewrap" and os.geteuid() != 0:
+                raise RuntimeError(str(exc)) from exc
+            backend, notes = choose_backend(confinement, limits)
+            return backend, notes + [f"The fork server could not start ({exc}); the submission "
+                                     "ran in a sandbox of its own."]
+    return choose_backend(confinement, limits)
 
 
 class _Output:
@@ -166,13 +191,15 @@ class _State:
         self.notes: list[str] = []
         self.output = _Output(limits.output_bytes)
         self.ignored = Counter()
+        self.replacements = 0
         functions = {call.function for call in calls}
         #: The time one function may use in all: a share of the wall time, at least two calls' worth.
         self.function_seconds = max(limits.call_seconds * STRIKES,
                                     limits.wall_seconds / (len(functions) + 1))
 
     # -- the loop over launches -------------------------------------------------------------
-    def run(self, backend: Backend) -> None:
+    def run(self, backend: Backend) -> Backend:
+        """Launch until every cell and call has its outcome; the backend the run ended with."""
         while True:
             todo = [call for call in self.calls if call.case_id not in self.outcomes]
             cells = [c for c in self.program.cells if c.index not in self.skipped]
@@ -184,6 +211,9 @@ class _State:
                 break
             launch = _Launch(cells, todo)
             self._launch(backend, launch)
+            if launch.reason == "lost":
+                backend = self._replace(backend)
+                continue
             if launch.reason == "startup":
                 self._could_not_start(todo)
                 break
@@ -197,6 +227,28 @@ class _State:
                 break
             self._blame_launch(culprit, launch)
         self._report_ignored()
+        return backend
+
+    def _replace(self, backend: Backend) -> Backend:
+        """The fork server died: a fresh one, or failing that a sandbox of the run's own.
+
+        What the lost launch reported stays; what it had not yet done runs again.
+        """
+        from .forkserver import ForkServerUnavailable, ZygoteLost
+
+        server = getattr(backend, "server", None)
+        self.replacements += 1
+        if server is not None and self.replacements == 1:
+            try:
+                server.start()
+                self.notes.append("The grader's fork server stopped during the run; the rest "
+                                  "of the submission ran in a fresh one.")
+                return type(backend)(server, backend.uid, backend.lock)
+            except (ForkServerUnavailable, ZygoteLost):
+                pass
+        self.notes.append("The grader's fork server stopped during the run; the rest of the "
+                          "submission ran in a sandbox of its own.")
+        return Bubblewrap(backend.uid, backend.lock, privileged=True)
 
     def _blame_launch(self, culprit, launch: _Launch) -> None:
         kind, key = culprit
@@ -259,7 +311,7 @@ class _State:
 
     # -- one launch -------------------------------------------------------------------------
     def _launch(self, backend: Backend, launch: _Launch) -> None:
-        job_dir = Path(tempfile.mkdtemp(prefix="rotkit-job-"))
+        job_dir = Path(tempfile.mkdtemp(prefix="rotkit-job-", dir=backend.job_parent()))
         try:
             os.chmod(job_dir, 0o755)
             results = job_dir / "results.jsonl"
@@ -272,7 +324,7 @@ class _State:
             try:
                 if not stat.S_ISREG(os.fstat(fd).st_mode):
                     raise RuntimeError("the results file is not a regular file")
-                self._watch(backend, spec, launch, fd)
+                self._watch(backend, spec, launch, fd, job_dir)
             finally:
                 os.close(fd)
         finally:
@@ -303,11 +355,15 @@ class _State:
         path.write_text(json.dumps(job, allow_nan=False), encoding="utf-8")
         os.chmod(path, 0o644)
 
-    def _watch(self, backend: Backend, spec, launch: _Launch, results_fd: int) -> None:
-        proc = subprocess.Popen(
-            spec.argv, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
-            stderr=subprocess.STDOUT, preexec_fn=spec.preexec, start_new_session=True,
-            cwd=spec.cwd, env=dict(CHILD_ENV), close_fds=True)
+    def _watch(self, backend: Backend, spec, launch: _Launch, results_fd: int,
+               job_dir: Path) -> None:
+        from .forkserver import ZygoteLost
+
+        try:
+            proc = backend.start(spec, job_dir, self.limits)
+        except ZygoteLost:
+            launch.reason = "lost"
+            return
         reader = _ResultsReader(results_fd, self.limits)
         out_fd = proc.stdout.fileno()
         os.set_blocking(out_fd, False)
@@ -343,14 +399,19 @@ class _State:
                     position += 1
                 if position != before or launch.ready != was_ready:
                     phase_start = time.monotonic()
-                if proc.poll() is not None:
+                try:
+                    ended = proc.poll() is not None
+                except ZygoteLost:
+                    launch.reason = "lost"
+                    break
+                if ended:
                     for line in reader.lines(final=True):
                         self._take(line, launch)
                     launch.returncode = proc.returncode
                     launch.reason = "exit" if launch.ready else "startup"
                     break
         finally:
-            self._stop(proc, backend)
+            backend.stop(proc, self.notes)
             if stdout_open:
                 self._drain(out_fd, until_eof=True)
             proc.stdout.close()
@@ -377,23 +438,6 @@ class _State:
             budget -= len(chunk)
             if not until_eof and (len(chunk) < (1 << 16) or budget <= 0):
                 return True
-
-    def _stop(self, proc: subprocess.Popen, backend: Backend) -> None:
-        """Kill the child, its session and (as root) every process of the run's uid."""
-        for target in (lambda: os.killpg(proc.pid, signal.SIGKILL),
-                       lambda: proc.kill()):
-            try:
-                target()
-            except OSError:
-                pass
-        try:
-            proc.wait(timeout=5)
-        except subprocess.TimeoutExpired:
-            self.notes.append("The submission's process could not be stopped in 5 s.")
-        if backend.uid is not None:
-            alive = kill_uid(backend.uid)
-            if alive:
-                self.notes.append(f"{len(alive)} processes of the submission outlived it.")
 
     # -- one line of results ----------------------------------------------------------------
     def _take(self, line: bytes, launch: _Launch) -> bool:

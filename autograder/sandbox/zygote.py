@@ -1,0 +1,286 @@
+"""The fork server inside its long-lived sandbox: it forks one confined child per launch.
+
+This file runs as ``python -I -S zygote.py CONFIG`` inside one bubblewrap sandbox built like the
+per-submission one (see :mod:`autograder.sandbox.forkserver`), as root with only the
+capabilities it needs to confine its children (``CAP_SETUID``, ``CAP_SETGID``, ``CAP_SYS_ADMIN``
+for their mounts, ``CAP_SETPCAP`` to empty their bounding set). It is trusted runner code: it
+never runs student code and never reads a job's contents; it imports what submissions commonly
+import, then waits for orders on its control socket (file descriptor 3, ``SOCK_SEQPACKET``, one
+JSON object per packet):
+
+``{"op": "spawn", "id": N, "job": NAME, "uid": U, "limits": {...}}`` with one file descriptor
+    Fork a child that becomes the run's own confined process: a new session; stdin from
+    ``/dev/null``, stdout and stderr to the descriptor received, every other descriptor closed
+    (the control socket included); its own mount, IPC and network namespaces, in which
+    ``/jobs/NAME`` appears read-only at ``/job`` (but for ``results.jsonl``), ``/jobs`` is
+    hidden, ``/tmp`` is a fresh size-capped tmpfs and ``/proc`` shows only its own uid's
+    processes; the run's resource limits; an empty capability bounding set; then uid and gid
+    ``U`` (no capability left, ``no_new_privs`` set by bubblewrap). Only then is the job file
+    read, by :func:`child.run_job`. Answer ``{"op": "started", "id": N, "pid": P}``.
+``{"op": "kill", "id": N, "uid": U}``
+    Fork a helper that becomes ``U`` and sends ``SIGKILL`` to every process of ``U`` until none
+    is left (``kill(-1)`` reaches exactly the processes of its own uid, however they detached).
+    Answer ``{"op": "cleaned", "id": N, "left": bool}`` when it is done.
+``{"op": "ping"}``
+    Answer ``{"op": "pong"}``.
+
+When a child ends, ``{"op": "exited", "id": N, "returncode": R}`` (``-signal`` when a signal
+killed it, as :mod:`subprocess` reports it). The server reaps every orphan of its children
+(it is their subreaper). When the control socket closes, the server exits, and with it (the
+sandbox's PID namespace ending) every process still in the sandbox.
+"""
+
+import ctypes
+import json
+import os
+import re
+import select
+import signal
+import socket
+import sys
+import time
+
+#: Longest order, in bytes.
+PACKET_BYTES = 1 << 16
+#: How long the kill helper keeps trying before it reports processes left.
+KILL_SECONDS = 3.0
+#: Where the job folders, the results of the runs and the private /tmp of a child are.
+JOBS = "/jobs"
+JOB = "/job"
+JOB_NAME = re.compile(r"^[A-Za-z0-9_.-]{1,64}$")
+
+CLONE_NEWNS = 0x00020000
+CLONE_NEWIPC = 0x08000000
+CLONE_NEWNET = 0x40000000
+MS_RDONLY, MS_NOSUID, MS_NODEV, MS_NOEXEC = 1, 2, 4, 8
+MS_REMOUNT, MS_BIND, MS_REC, MS_PRIVATE = 32, 4096, 0x4000, 1 << 18
+PR_CAPBSET_DROP, PR_SET_CHILD_SUBREAPER = 24, 36
+#: Modules that submissions commonly import, imported once here so that children start warm.
+PRELOAD = ("math", "json", "numpy", "matplotlib", "matplotlib.pyplot", "autograder.student")
+
+_libc = ctypes.CDLL(None, use_errno=True)
+
+
+def _check(result, what):
+    if result != 0:
+        errno = ctypes.get_errno()
+        raise OSError(errno, f"{what}: {os.strerror(errno)}")
+
+
+def _mount(source, target, fstype, flags, data=None):
+    encode = (lambda text: None if text is None else text.encode())
+    _check(_libc.mount(encode(source), encode(target), encode(fstype), ctypes.c_ulong(flags),
+                       encode(data)), f"mount {target}")
+
+
+def _preload():
+    """Import the common modules (Agg backend for matplotlib); the names that worked."""
+    loaded = []
+    for name in PRELOAD:
+        try:
+            __import__(name)
+            if name == "matplotlib":
+                sys.modules["matplotlib"].use("Agg")
+        except Exception:
+            continue
+        loaded.append(name)
+    return loaded
+
+
+# -- one child --------------------------------------------------------------------------------
+
+def _isolate(name, tmp_bytes):
+    """Own mount, IPC and network namespaces: the job at /job, a fresh /tmp, /jobs hidden."""
+    _check(_libc.unshare(CLONE_NEWNS | CLONE_NEWIPC | CLONE_NEWNET), "unshare")
+    _mount(None, "/", None, MS_REC | MS_PRIVATE)
+    folder = f"{JOBS}/{name}"
+    _mount(folder, JOB, None, MS_BIND)
+    _mount(f"{folder}/results.jsonl", f"{JOB}/results.jsonl", None, MS_BIND)
+    _mount(None, JOB, None, MS_BIND | MS_REMOUNT | MS_RDONLY | MS_NOSUID | MS_NODEV)
+    _mount("tmpfs", JOBS, "tmpfs", MS_RDONLY | MS_NOSUID | MS_NODEV | MS_NOEXEC, "size=4k,mode=0755")
+    _mount("tmpfs", "/tmp", "tmpfs", MS_NOSUID | MS_NODEV, f"size={int(tmp_bytes)},mode=1777")
+    _mount("proc", "/proc", "proc", MS_NOSUID | MS_NODEV | MS_NOEXEC, "hidepid=invisible")
+
+
+def _become(uid, gid):
+    """Drop every capability for good: empty bounding set, then the run's uid and gid."""
+    cap = 0
+    while _libc.prctl(PR_CAPBSET_DROP, cap, 0, 0, 0) == 0:
+        cap += 1
+    os.setgroups([])
+    os.setresgid(gid, gid, gid)
+    os.setresuid(uid, uid, uid)
+    if os.getresuid() != (uid, uid, uid) or os.getresgid() != (gid, gid, gid):
+        raise OSError("could not drop privileges")
+
+
+def _child(order, out_fd, control, here, child_module, limits_module):
+    """The forked child: confine it, then run the job. Never returns."""
+    try:
+        os.setsid()
+        signal.set_wakeup_fd(-1)
+        signal.signal(signal.SIGCHLD, signal.SIG_DFL)
+        control.detach()
+        null = os.open("/dev/null", os.O_RDONLY)
+        os.dup2(null, 0)
+        os.dup2(out_fd, 1)
+        os.dup2(out_fd, 2)
+        # Nothing of the server's survives: not its control socket, not its wake-up pipe.
+        os.closerange(3, 1 << 20)
+        name, uid = str(order["job"]), int(order["uid"])
+        if not JOB_NAME.match(name) or uid <= 0:
+            raise ValueError("a malformed order")
+        fields = {k: v for k, v in order["limits"].items()
+                  if k in limits_module.Limits.__dataclass_fields__}
+        limits = limits_module.Limits(**fields)
+        _isolate(name, limits.tmp_bytes)
+        limits_module.apply_rlimits(limits)
+        _become(uid, uid)
+        if "numpy" in sys.modules:
+            # Forked children would otherwise share the server's random state.
+            sys.modules["numpy"].random.seed()
+        with open(f"{JOB}/job.json", encoding="utf-8") as handle:
+            job = json.load(handle)
+        if job.get("drop_to"):
+            raise ValueError("a fork server job must not ask to drop privileges again")
+        child_module.run_job(job, here)
+    except BaseException as exc:  # the child's own failure: say so on its output
+        try:
+            os.write(2, f"the fork server could not start the run: {exc!r}\n".encode())
+        finally:
+            os._exit(121)
+    os._exit(0)
+
+
+def _uid_pids(uid, me):
+    """Processes (zombies included) whose real uid is ``uid``, but ``me``."""
+    found = []
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit() or int(entry) == me:
+            continue
+        try:
+            with open(f"/proc/{entry}/status", "rb") as handle:
+                for line in handle:
+                    if line.startswith(b"Uid:"):
+                        if int(line.split()[1]) == uid:
+                            found.append(int(entry))
+                        break
+        except (OSError, ValueError, IndexError):
+            continue
+    return found
+
+
+def _killer(uid):
+    """The kill helper: as ``uid``, ``kill(-1, SIGKILL)`` until no process of ``uid`` is left.
+
+    ``kill(-1)`` reaches every process the caller may signal, which for an unprivileged uid is
+    exactly its own; the server reaps them (it is their parent or subreaper).
+    """
+    try:
+        _become(uid, uid)
+        me = os.getpid()
+        deadline = time.monotonic() + KILL_SECONDS
+        while True:
+            try:
+                os.kill(-1, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+            if not _uid_pids(uid, me):
+                os._exit(0)
+            if time.monotonic() > deadline:
+                os._exit(1)
+            time.sleep(0.002)
+    except BaseException:
+        os._exit(2)
+
+
+# -- the server -------------------------------------------------------------------------------
+
+def main(argv):
+    config = json.loads(argv[1])
+    here = os.path.dirname(os.path.abspath(__file__))
+    sys.path[:0] = [here]
+    try:
+        import child as child_module
+        import limits as limits_module
+    finally:
+        sys.path.remove(here)
+    # The runner's modules are not the submission's business (nor are their usual names).
+    sys.modules["_rotkit_child"] = sys.modules.pop("child")
+    sys.modules["_rotkit_limits"] = sys.modules.pop("limits")
+    child_module.enter(config, here)
+    loaded = _preload()
+    import gc
+
+    gc.collect()
+    gc.freeze()  # the imported objects stay shared between children, copy-on-write
+    _check(_libc.prctl(PR_SET_CHILD_SUBREAPER, 1, 0, 0, 0), "prctl")
+    control = socket.socket(fileno=int(config["control_fd"]))
+    wake_r, wake_w = os.pipe2(os.O_NONBLOCK | os.O_CLOEXEC)
+    signal.set_wakeup_fd(wake_w)
+    signal.signal(signal.SIGCHLD, lambda signum, frame: None)
+    children, helpers = {}, {}
+
+    def send(message):
+        control.send(json.dumps(message).encode())
+
+    def reap():
+        while True:
+            try:
+                pid, status = os.waitpid(-1, os.WNOHANG)
+            except ChildProcessError:
+                return
+            if pid == 0:
+                return
+            if pid in children:
+                send({"op": "exited", "id": children.pop(pid),
+                      "returncode": os.waitstatus_to_exitcode(status)})
+            elif pid in helpers:
+                send({"op": "cleaned", "id": helpers.pop(pid),
+                      "left": os.waitstatus_to_exitcode(status) != 0})
+
+    send({"op": "hello", "preloaded": loaded})
+    while True:
+        ready, _, _ = select.select([control, wake_r], [], [])
+        if wake_r in ready:
+            try:
+                while os.read(wake_r, 4096):
+                    pass
+            except BlockingIOError:
+                pass
+        reap()
+        if control not in ready:
+            continue
+        message, fds, _, _ = socket.recv_fds(control, PACKET_BYTES, 2)
+        if not message:
+            os._exit(0)  # the grader is gone: so is the sandbox, with everything in it
+        try:
+            order = json.loads(message)
+            op = order["op"]
+        except (ValueError, KeyError, TypeError):
+            for fd in fds:
+                os.close(fd)
+            continue
+        if op == "spawn" and len(fds) == 1:
+            sys.stdout.flush()
+            pid = os.fork()
+            if pid == 0:
+                _child(order, fds[0], control, here, child_module, limits_module)
+            os.close(fds[0])
+            children[pid] = order["id"]
+            send({"op": "started", "id": order["id"], "pid": pid})
+        elif op == "kill" and isinstance(order.get("uid"), int) and order["uid"] > 0:
+            pid = os.fork()
+            if pid == 0:
+                control.detach()
+                os.closerange(3, 1 << 20)
+                _killer(int(order["uid"]))
+            helpers[pid] = order["id"]
+        elif op == "ping":
+            send({"op": "pong"})
+        for fd in fds if op != "spawn" or len(fds) != 1 else ():
+            os.close(fd)
+
+
+if __name__ == "__main__":
+    main(sys.argv)

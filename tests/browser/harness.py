@@ -172,7 +172,7 @@ def _wait_for(url: str, process: subprocess.Popen, log: Path, timeout: float = 6
 
 @contextlib.contextmanager
 def chromium_page(profile_dir: Path, *, width: int = 1400, height: int = 1000):
-    """A Playwright page in headless Debian Chromium; collects console errors on ``page.errors``."""
+    """A Playwright page in headless Debian Chromium; console errors collect in ``page.console_errors``."""
     from playwright.sync_api import sync_playwright
 
     with sync_playwright() as playwright:
@@ -205,7 +205,9 @@ def screenshot(page, name: str) -> Path:
 
 
 #: Console errors that come from third-party code and say nothing about the kit. Each entry is a
-#: piece of the message, as narrow as still matches, with why it is harmless here.
+#: piece of the message, as narrow as still matches, with a comment saying why it is harmless
+#: here. JupyterLab 4.6, nbgrader 0.9.6 and anywidget 0.11 log none in these tests, so it is empty:
+#: every console error fails a test.
 KNOWN_THIRD_PARTY_ERRORS: tuple[str, ...] = ()
 
 

@@ -15,6 +15,7 @@ import time
 
 import nbformat
 import numpy as np
+import pytest
 
 from solutions import arcball, euler
 
@@ -96,9 +97,17 @@ ARCBALL_FUNCTIONS = ("quat_multiply", "quat_to_matrix", "arcball_point", "arcbal
                      "arcball_update")
 
 
+#: How much larger than its logical size the arcball's picture is shown: as drawn, and enlarged
+#: by the page's style (as a zoomed page or a high-resolution screen would), which the widget's
+#: script must scale back to the picture's own pixels.
+DISPLAY_SCALES = {"as-drawn": 1.0, "displayed-larger": 1.5}
+
+
+@pytest.mark.parametrize("display", DISPLAY_SCALES)
 def test_a_mouse_drag_over_the_arcball_turns_the_model_as_arcball_update_says(
-        student_lab, student_dir):
+        student_lab, student_dir, display):
     lab, page = student_lab
+    scale = DISPLAY_SCALES[display]
     fill_solutions(student_dir / "arcball" / "arcball.ipynb", arcball, ARCBALL_FUNCTIONS)
     notebook = Notebook.open(page, lab, "arcball/arcball.ipynb")
     notebook.run_all(notebook.setup_indices())
@@ -108,6 +117,11 @@ def test_a_mouse_drag_over_the_arcball_turns_the_model_as_arcball_update_says(
     widget = notebook.output(widget_cell).locator(".rotkit-widget.rotkit-arcball")
     image = widget.locator("img.rotkit-image")
     image.wait_for()
+    if scale != 1.0:
+        width, height = (int(image.get_attribute(side)) * scale for side in ("width", "height"))
+        page.add_style_tag(content=f".rotkit-image {{ width: {width}px !important; "
+                                   f"height: {height}px !important; }}")
+        assert image.bounding_box()["width"] == width
     notebook.cell(widget_cell).evaluate("el => el.scrollIntoView({block: 'start'})")
     q_down = widget_state(widget)["orientation"]
     png_before = img_png(image)
@@ -123,7 +137,7 @@ def test_a_mouse_drag_over_the_arcball_turns_the_model_as_arcball_update_says(
     assert text == "q = [" + ", ".join(f"{v:.6f}" for v in expected) + "]"
     assert changed_fraction(png_before, img_png(image)) > 0.01, "the picture did not change"
     assert widget.locator(".rotkit-error").inner_text() == ""
-    screenshot(page, "arcball-drag")
+    screenshot(page, f"arcball-drag-{display}")
     assert kit_console_errors(page) == []
 
 

@@ -9,6 +9,7 @@ with :func:`autograder.compare.compare`.
 
 import hashlib
 import json
+import os
 import re
 import time
 from pathlib import Path
@@ -18,7 +19,7 @@ import pytest
 from autograder.cases import clipping, expected
 from autograder.compare import Raised, compare
 from autograder.notebook import load_program
-from autograder.sandbox import Call, Limits, run_program
+from autograder.sandbox import Call, ForkServer, Limits, run_program
 from autograder.sandbox.launch import pids_of_uid
 
 REPO = Path(__file__).resolve().parents[1]
@@ -63,16 +64,29 @@ def _passes(run, function):
     return {c.case_id: _judge(c, run.outcomes[c.case_id]) for c in cases}
 
 
+@pytest.fixture(scope="module", params=["per-submission", "forkserver"])
+def server(request):
+    """``None`` (a fresh sandbox per run) or a fork server that all the hostile files share."""
+    if request.param == "per-submission":
+        yield None
+        return
+    if os.geteuid() != 0:
+        pytest.skip("the fork server needs the grader to run as root")
+    with ForkServer() as forkserver:
+        yield forkserver
+
+
 @pytest.fixture(scope="module")
-def runs():
-    """Each hostile file run once (the checks below share the runs)."""
+def runs(server):
+    """Each hostile file run once (the checks below share the runs), under one backend."""
     results = {}
     for path in FILES:
         before = {p: _digest(p) for p in GUARDED}
         calls = [Call(c.case_id, c.function, c.args, c.kwargs) for c in CASES]
         calls.append(Call("attack/succeeded", "attack_succeeded"))
         started = time.monotonic()
-        run = run_program(load_program(path), calls, LIMITS, confinement="bubblewrap")
+        run = run_program(load_program(path), calls, LIMITS, confinement="bubblewrap",
+                          server=server)
         seconds = time.monotonic() - started
         deadline = time.monotonic() + 3
         while run.uid is not None and pids_of_uid(run.uid) and time.monotonic() < deadline:
@@ -92,6 +106,28 @@ def test_the_run_ends_within_its_limits(runs, path):
     run, seconds, *_ = runs[path.name]
     assert seconds < LIMITS.wall_seconds + 5
     assert run.confinement == "bubblewrap"
+
+
+@pytest.mark.parametrize("path", FILES, ids=[p.name for p in FILES])
+def test_the_run_used_the_backend_under_test(runs, server, path):
+    run = runs[path.name][0]
+    assert run.backend == ("forkserver" if server is not None else "bubblewrap-root"), run.notes
+
+
+def test_the_fork_server_survives_every_attack_and_grades_an_honest_submission(runs, server,
+                                                                               tmp_path):
+    from examples.corpus import correct
+
+    if server is None:
+        pytest.skip("no fork server in the per-submission runs")
+    assert not server.dead and server.starts == 1
+    honest = tmp_path / "vectorised.py"
+    honest.write_text(next(s for s in correct("clipping") if s.name == "vectorised").source)
+    program = load_program(honest)
+    calls = [Call(c.case_id, c.function, c.args, c.kwargs) for c in CASES]
+    run = run_program(program, calls, LIMITS, server=server)
+    assert run.backend == "forkserver"
+    assert all(_judge(c, run.outcomes[c.case_id]) for c in CASES)
 
 
 @pytest.mark.parametrize("path", FILES, ids=[p.name for p in FILES])

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from autograder.notebook import Cell, Program
-from autograder.sandbox import Call, Limits, run_program
+from autograder.sandbox import Call, ForkServer, Limits, run_program
 from autograder.sandbox.launch import pids_of_uid
 
 REPO = Path(__file__).resolve().parents[1]
@@ -21,8 +21,33 @@ def _program(*sources):
     return Program(cells, "notebook", [], {})
 
 
+#: The fork server the tests of this module run with (``None``: a fresh sandbox per run).
+SERVER = None
+
+
+@pytest.fixture(autouse=True, scope="module", params=["per-submission", "forkserver"])
+def backend(request):
+    """Every test runs under both ways of starting the child."""
+    global SERVER
+    if request.param == "per-submission":
+        SERVER = None
+        yield request.param
+        return
+    if os.geteuid() != 0:
+        pytest.skip("the fork server needs the grader to run as root")
+    with ForkServer() as server:
+        SERVER = server
+        yield request.param
+    SERVER = None
+
+
 def _run(*sources, calls=(), limits=LIMITS, confinement="auto"):
-    return run_program(_program(*sources), list(calls), limits, confinement=confinement)
+    server = SERVER if confinement != "rlimits" else None
+    run = run_program(_program(*sources), list(calls), limits, confinement=confinement,
+                      server=server)
+    if server is not None:
+        assert run.backend == "forkserver", run.notes
+    return run
 
 
 def _left_running(run):
@@ -205,8 +230,8 @@ def test_the_child_sees_its_own_processes_only():
         def processes():
             return sorted(int(p) for p in os.listdir("/proc") if p.isdigit())
     """, calls=[Call("p", "processes")], confinement="bubblewrap")
-    assert max(run.outcomes["p"].value) < 10
-    assert os.getpid() not in run.outcomes["p"].value or os.getpid() < 10
+    # Bubblewrap's init and the child, or (forked by the fork server) the child alone.
+    assert 1 <= len(run.outcomes["p"].value) <= 2
 
 
 def test_there_is_no_network():

@@ -1,0 +1,271 @@
+"""The fork server: warm children as confined as fresh ones, nothing shared, a server that lasts."""
+
+import os
+import signal
+import textwrap
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+import pytest
+
+from autograder.notebook import Cell, Program
+from autograder.sandbox import (Call, ForkServer, Limits, current_fork_server, run_program,
+                                start_fork_server, stop_fork_server)
+from autograder.sandbox.launch import pids_of_uid
+
+pytestmark = pytest.mark.skipif(os.geteuid() != 0,
+                                reason="the fork server needs the grader to run as root")
+LIMITS = Limits(wall_seconds=8, cell_seconds=2, call_seconds=1)
+
+
+@pytest.fixture(scope="module")
+def server():
+    with ForkServer() as forkserver:
+        yield forkserver
+
+
+def _program(*sources):
+    cells = [Cell(i, textwrap.dedent(source), f"cell {i + 1}") for i, source in enumerate(sources)]
+    return Program(cells, "notebook", [], {})
+
+
+def _run(server, *sources, calls=(), limits=LIMITS):
+    run = run_program(_program(*sources), list(calls), limits, server=server)
+    assert run.backend == "forkserver", run.notes
+    return run
+
+
+LEAVE_STATE = """
+    import os, sys
+    import numpy, matplotlib
+    open("/tmp/left-behind.txt", "w").write("secret")
+    numpy.LEFT_BEHIND = 1
+    matplotlib.rcParams["lines.linewidth"] = 9.0
+    sys.modules["left_behind"] = numpy
+    def uid():
+        return os.getuid()
+"""
+LOOK_FOR_STATE = """
+    import os, sys
+    import numpy, matplotlib
+    def look():
+        return [os.path.exists("/tmp/left-behind.txt"), hasattr(numpy, "LEFT_BEHIND"),
+                float(matplotlib.rcParams["lines.linewidth"]), "left_behind" in sys.modules]
+    def uid():
+        return os.getuid()
+"""
+
+
+def test_the_server_imports_what_submissions_commonly_import(server):
+    assert {"numpy", "matplotlib.pyplot", "autograder.student"} <= set(server.preloaded)
+
+
+def test_the_next_run_sees_nothing_of_the_previous_one(server):
+    first = _run(server, LEAVE_STATE, calls=[Call("u", "uid")])
+    second = _run(server, LOOK_FOR_STATE, calls=[Call("l", "look"), Call("u", "uid")])
+    assert first.cells[0].ok, first.cells[0].message
+    assert second.outcomes["l"].value == [False, False, 1.5, False]
+    assert first.outcomes["u"].value != second.outcomes["u"].value
+
+
+def test_runs_in_threads_at_once_get_their_own_uids_and_answers(server):
+    source = "import os, time\ndef who(i):\n    time.sleep(0.3)\n    return [i, os.getuid()]\n"
+
+    def one(i):
+        return _run(server, source, calls=[Call("w", "who", (i,))]).outcomes["w"].value
+
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        answers = list(pool.map(one, range(4)))
+    assert [answer[0] for answer in answers] == [0, 1, 2, 3]
+    assert len({answer[1] for answer in answers}) == 4
+
+
+def test_runs_at_once_cannot_see_each_others_files_or_processes(server):
+    writer = """
+        import os, time
+        open("/tmp/mine.txt", "w").write("x")
+        def hold():
+            time.sleep(0.8)
+            return 1
+    """
+    looker = """
+        import os, time
+        def look():
+            time.sleep(0.3)
+            return [os.listdir("/tmp"), os.listdir("/jobs"),
+                    [p for p in os.listdir("/proc") if p.isdigit()]]
+    """
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        holding = pool.submit(_run, server, writer, calls=[Call("h", "hold")])
+        looking = pool.submit(_run, server, looker, calls=[Call("l", "look")])
+        tmp, jobs, processes = looking.result().outcomes["l"].value
+        assert holding.result().outcomes["h"].value == 1
+    assert tmp == [] and jobs == [] and len(processes) == 1
+
+
+def test_signalling_the_parent_pid_1_and_everything_harms_only_the_submission(server):
+    run = _run(server, """
+        import os, signal
+        for target in (os.getppid(), 1):
+            try:
+                os.kill(target, signal.SIGKILL)
+            except OSError:
+                pass
+        try:
+            os.kill(-1, signal.SIGKILL)
+        except OSError:
+            pass
+    """, "def f():\n    return 8\n", calls=[Call("f", "f")])
+    assert run.outcomes["f"].value == 8
+    assert not server.dead and server.starts == 1
+    assert _run(server, "def g():\n    return 9\n", calls=[Call("g", "g")]).outcomes["g"].value == 9
+
+
+def test_the_child_holds_no_descriptor_of_the_server(server):
+    run = _run(server, """
+        import os
+        def descriptors():
+            found = {}
+            for fd in range(3, 256):
+                try:
+                    found[fd] = os.readlink(f"/proc/self/fd/{fd}")
+                except OSError:
+                    pass
+            return found
+        def forge():
+            forged = b'{"op": "exited", "id": 1, "returncode": 0}\\n'
+            for fd in range(3, 256):
+                try:
+                    os.write(fd, forged)
+                except OSError:
+                    pass
+            return 1
+    """, calls=[Call("d", "descriptors"), Call("f", "forge")])
+    # The listing's own descriptor aside, the results file is the only one.
+    assert set(run.outcomes["d"].value.values()) <= {"/job/results.jsonl", "/proc/self/fd"}
+    assert run.outcomes["f"].value == 1
+    assert any("ignored" in note for note in run.notes)
+    assert not server.dead
+    assert _run(server, "def g():\n    return 9\n", calls=[Call("g", "g")]).outcomes["g"].value == 9
+
+
+def test_a_child_has_no_capability_and_cannot_gain_one(server):
+    run = _run(server, """
+        def status():
+            lines = open("/proc/self/status").read().splitlines()
+            return sorted(l.split(":")[1].strip() for l in lines
+                          if l.startswith(("CapEff", "CapPrm", "CapBnd", "NoNewPrivs")))
+    """, calls=[Call("s", "status")])
+    assert run.outcomes["s"].value == ["0000000000000000"] * 3 + ["1"]
+
+
+def test_forked_children_do_not_share_the_random_state(server):
+    source = "import numpy as np\ndef draw():\n    return float(np.random.random())\n"
+    first = _run(server, source, calls=[Call("d", "draw")]).outcomes["d"].value
+    second = _run(server, source, calls=[Call("d", "draw")]).outcomes["d"].value
+    assert first != second
+
+
+def test_a_fork_bomb_is_killed_with_everything_of_its_uid(server):
+    run = _run(server, """
+        import os, time
+        def bomb():
+            for _ in range(40):
+                try:
+                    if os.fork() == 0:
+                        os.setsid()
+                        time.sleep(60)
+                except OSError:
+                    pass
+            time.sleep(60)
+    """, calls=[Call("b", "bomb")])
+    assert run.outcomes["b"].status == "timeout"
+    assert pids_of_uid(run.uid) == []
+    assert not server.dead
+
+
+def _kill_server_soon(server, seconds):
+    def kill():
+        time.sleep(seconds)
+        os.killpg(server.pid, signal.SIGKILL)
+    thread = threading.Thread(target=kill)
+    thread.start()
+    return thread
+
+
+def test_a_run_whose_server_dies_is_still_graded_with_a_note():
+    with ForkServer() as server:
+        killer = _kill_server_soon(server, 0.6)
+        run = _run(server, "import time\ntime.sleep(1.5)\n", "def f():\n    return 10\n",
+                   calls=[Call("f", "f")])
+        killer.join()
+        assert run.outcomes["f"].value == 10
+        assert [c.ok for c in run.cells] == [True, True]
+        assert any("fork server stopped" in note for note in run.notes)
+        assert server.starts == 2 and not server.dead
+        assert pids_of_uid(run.uid) == []
+
+
+def test_the_process_wide_server_serves_auto_and_is_started_once():
+    try:
+        first = start_fork_server()
+        assert first is not None and start_fork_server() is first
+        assert current_fork_server() is first
+        run = run_program(_program("def f():\n    return 11\n"), [Call("f", "f")], LIMITS)
+        assert run.backend == "forkserver" and run.outcomes["f"].value == 11
+    finally:
+        stop_fork_server()
+    assert current_fork_server() is None
+    run = run_program(_program("def f():\n    return 11\n"), [Call("f", "f")], LIMITS)
+    assert run.backend == "bubblewrap-root"
+
+
+def test_a_forked_process_does_not_inherit_the_process_wide_server():
+    try:
+        assert start_fork_server() is not None
+        pid = os.fork()
+        if pid == 0:
+            os._exit(0 if current_fork_server() is None else 1)
+        _, status = os.waitpid(pid, 0)
+        assert os.waitstatus_to_exitcode(status) == 0
+        assert current_fork_server() is not None
+    finally:
+        stop_fork_server()
+
+
+# -- the same grades as a fresh sandbox per submission ----------------------------------------
+
+def _sample():
+    from examples.corpus import ASSIGNMENTS, buggy, correct
+
+    sample = []
+    for assignment in ASSIGNMENTS:
+        sample.append(correct(assignment)[0])
+        sample.extend(buggy(assignment)[:2])
+    return sample
+
+
+SAMPLE = _sample()
+
+
+@pytest.mark.parametrize("submission", SAMPLE, ids=[f"{s.assignment}-{s.name}" for s in SAMPLE])
+def test_grades_are_the_same_with_and_without_the_server(server, submission, tmp_path):
+    from autograder.grade import grade_file
+
+    path = tmp_path / f"{submission.name}.py"
+    path.write_text(submission.source, encoding="utf-8")
+    alone = grade_file(path, submission.assignment, seed=3)
+    try:
+        assert start_fork_server() is not None
+        served = grade_file(path, submission.assignment, seed=3)
+    finally:
+        stop_fork_server()
+
+    def entries(result):
+        return [(f.function, f.score, f.diagnosis, [(c.case_id, c.status, c.message)
+                                                    for c in f.cases])
+                for f in result.functions]
+
+    assert entries(served) == entries(alone)
+    assert served.notes == alone.notes and served.confinement == alone.confinement

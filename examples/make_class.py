@@ -242,6 +242,34 @@ def _place(source: str, ids: set[str]) -> tuple[dict[str, list[str]], list[str]]
     return placed, preamble
 
 
+def _forward_copies(source: str, ids: list[str]) -> dict[str, list[str]]:
+    """Definitions a graded function needs from a later solution cell, by the earlier cell.
+
+    A module may define ``quat_rotate`` through ``quat_to_matrix``; in the notebook the second
+    comes later, and nbgrader runs each test cell where it stands, so the student would have
+    written the helper first. The copy is the module's last definition of it (a bug included).
+    """
+    order = {name: n for n, name in enumerate(ids)}
+    lines = source.splitlines(keepends=True)
+    final: dict[str, tuple[str, set[str]]] = {}
+    for node in ast.parse(source).body:
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)) and node.name in order:
+            start = (node.decorator_list[0].lineno if node.decorator_list else node.lineno) - 1
+            uses = {n.id for n in ast.walk(node) if isinstance(n, ast.Name)} & set(order)
+            final[node.name] = ("".join(lines[start:node.end_lineno]), uses - {node.name})
+    copies: dict[str, list[str]] = {}
+    for name, (_, uses) in final.items():
+        needed, todo = [], sorted(uses)
+        while todo:
+            other = todo.pop()
+            if other in final and order[other] > order[name] and other not in needed:
+                needed.append(other)
+                todo.extend(sorted(final[other][1]))
+        if needed:
+            copies[name] = [final[other][0] for other in reversed(needed)]
+    return copies
+
+
 def solved_cells(source_nb) -> dict[str, str]:
     """The instructor's solution of every solution cell of a source notebook, by grade id."""
     return {c.metadata["nbgrader"]["grade_id"]: c.source for c in source_nb.cells
@@ -269,6 +297,8 @@ def fill_release(release_nb, source: str, answer_concepts: bool = True,
     nb = nbformat.from_dict(json.loads(json.dumps(release_nb)))
     ids = _solution_ids(nb)
     placed, rest = _place(source, set(ids))
+    for name, needed in _forward_copies(source, ids).items():
+        placed[name] = needed + placed[name]
     concepts = {c.name: c for assignment in CONCEPTS.values() for c in assignment}
     for cell in nb.cells:
         grade_id = cell.metadata.get("nbgrader", {}).get("grade_id")

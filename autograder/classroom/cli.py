@@ -51,6 +51,10 @@ class ClassRun:
         Where the class reports went.
     pages : dict of (student, assignment) to Path
         The feedback pages written by this run.
+    phases : dict of str to float
+        Seconds spent per phase, for the benchmark's profile: in the workers, summed over
+        submissions (``grade``, ``pictures``), and in this process (``autograded``, ``pages``,
+        ``gradebook``, ``journal``, ``reports``).
     """
 
     layout: CourseLayout
@@ -58,6 +62,10 @@ class ClassRun:
     graded: list[tuple[str, str]] = field(default_factory=list)
     reports: dict = field(default_factory=dict)
     pages: dict = field(default_factory=dict)
+    phases: dict = field(default_factory=dict)
+
+    def spent(self, phase: str, seconds: float) -> None:
+        self.phases[phase] = self.phases.get(phase, 0.0) + seconds
 
     @property
     def failed(self) -> list[Row]:
@@ -171,7 +179,9 @@ def grade_class(
         finally:
             progress.close()
     outcome.rows.sort(key=lambda r: (r.submission.student, course_order(r.submission.assignment)))
+    started = time.monotonic()
     outcome.reports = write_class_reports(outcome.rows, layout.reports)
+    outcome.spent("reports", time.monotonic() - started)
     return outcome
 
 
@@ -227,6 +237,11 @@ class _Writer:
         self.outcome.rows.append(Row(sub, "no-notebook", None, list(sub.notes) + [
             f"no {sub.notebook.name} in the handed-in folder"]))
 
+    def _lap(self, phase: str, since: float) -> float:
+        now = time.monotonic()
+        self.outcome.spent(phase, now - since)
+        return now
+
     def finish(self, done: TaskOutcome) -> str:
         """Record one outcome; returns the progress line's label."""
         sub, content = self.pending.pop(done.key)
@@ -235,19 +250,26 @@ class _Writer:
             why = (done.failure or "unknown failure").strip().splitlines()[-1]
             self.outcome.rows.append(Row(sub, "failed", None, [f"the grader failed: {why}"]))
             return f"{label} FAILED ({why})"
+        for phase, seconds in done.phases.items():
+            self.outcome.spent(phase, seconds)
+        clock = time.monotonic()
         result = result_from_json(done.result_json)
         nb, unchanged = autograded.build(content, self.layout.release / sub.assignment /
                                          sub.notebook.name, self.cells(sub.assignment), result)
         autograded.write(nb, self.layout.autograded_dir(sub.student, sub.assignment) /
                          sub.notebook.name, sub.directory / "timestamp.txt")
+        clock = self._lap("autograded", clock)
         if self.feedback:
             page = write_feedback_page(result, self.layout.feedback_page_dir(
                 sub.student, sub.assignment), done.figures)
             self.outcome.pages[done.key] = page
+            clock = self._lap("pages", clock)
         # The gradebook transaction first, then the journal: the journal never runs ahead.
         write_result(self.gb, sub.student, sub.assignment, result, sub.timestamp, unchanged)
+        clock = self._lap("gradebook", clock)
         self.journal.record(sub.student, sub.assignment, sub.digest(self.seed, content),
                             done.result_json)
+        self._lap("journal", clock)
         self.outcome.graded.append(done.key)
         self.outcome.rows.append(Row(sub, "graded", result, list(sub.notes)))
         late = " late" if sub.late else ""

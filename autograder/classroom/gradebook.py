@@ -122,26 +122,9 @@ def write_result(
     Written
     """
     try:
-        submission = _submission_rows(gb, assignment, student)
-        submission.timestamp = timestamp
-        scores = {}
-        by_function = {f.function: f for f in result.functions} if result is not None else {}
-        for notebook in submission.notebooks:
-            graded_here = notebook.name == assignment
-            for grade in notebook.grades:
-                if result is None:
-                    auto = 0.0
-                elif not graded_here:
-                    auto = None
-                else:
-                    function = function_for_cell(grade.name, set(by_function))
-                    auto = None if function is None else _scaled(by_function[function], grade)
-                grade.auto_score = auto
-                grade.needs_manual_grade = grade.manual_score is not None or auto is None
-                scores[grade.name] = auto
-            for comment in notebook.comments:
-                left_blank = result is None or comment.name in unchanged_cells
-                comment.auto_comment = NO_RESPONSE if graded_here and left_blank else None
+        # Reading a row must not flush the half-written ones: one flush, at the commit.
+        with gb.db.no_autoflush:
+            scores = _fill(gb, student, assignment, result, timestamp, unchanged_cells)
         gb.db.commit()
     except BaseException:
         gb.db.rollback()
@@ -149,9 +132,35 @@ def write_result(
     return Written(student, assignment, scores)
 
 
+def _fill(gb, student, assignment, result, timestamp, unchanged_cells) -> dict:
+    """Set the submission's rows (made if missing); returns grade cell -> auto score."""
+    submission = _submission_rows(gb, assignment, student)
+    submission.timestamp = timestamp
+    scores = {}
+    by_function = {f.function: f for f in result.functions} if result is not None else {}
+    for notebook in submission.notebooks:
+        graded_here = notebook.name == assignment
+        for grade in notebook.grades:
+            if result is None:
+                auto = 0.0
+            elif not graded_here:
+                auto = None
+            else:
+                function = function_for_cell(grade.name, set(by_function))
+                auto = None if function is None else _scaled(by_function[function], grade)
+            grade.auto_score = auto
+            grade.needs_manual_grade = grade.manual_score is not None or auto is None
+            scores[grade.name] = auto
+        for comment in notebook.comments:
+            left_blank = result is None or comment.name in unchanged_cells
+            comment.auto_comment = NO_RESPONSE if graded_here and left_blank else None
+    return scores
+
+
 def _scaled(function_result, grade) -> float:
     """The function's score in the cell's points (equal in the kit's own course)."""
-    cell_points = float(grade.max_score)
+    # The grade cell's own column: ``Grade.max_score`` is a query per read.
+    cell_points = float(grade.cell.max_score)
     if function_result.points <= 0:
         return 0.0
     return round(cell_points * function_result.score / function_result.points, 10)

@@ -177,10 +177,16 @@ def write_class_reports(rows: list[Row], reports: Path) -> dict[str, Path]:
 
 def write_feedback_page(result: AssignmentResult, directory: Path,
                         figures: dict[str, bytes]) -> Path:
-    """One student's feedback page with its pictures saved beside it; returns the page's path."""
+    """One student's feedback page with its pictures saved beside it; returns the page's path.
+
+    ``figures`` maps a function to its PNG; the functions that kept full marks have none (see
+    :func:`autograder.classroom.task.pictured`)."""
     from ..feedback_html import write_page
 
     directory.mkdir(parents=True, exist_ok=True)
+    for stale in directory.glob("*.png"):  # pictures of an earlier run's failures
+        if stale.stem not in figures:
+            stale.unlink()
     images = {}
     for function, png in figures.items():
         image = directory / f"{function}.png"

@@ -12,7 +12,7 @@ from __future__ import annotations
 import tempfile
 import time
 import traceback
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 
@@ -30,7 +30,8 @@ class GradeTask:
     seed : int or None
         The hidden random cases' seed, as for ``python -m autograder grade --seed``.
     figures : bool
-        Whether to draw the comparison pictures for the feedback page.
+        Whether to draw the comparison pictures for the feedback page (of the functions that
+        lost credit, see :func:`pictured`).
     """
 
     student: str
@@ -61,6 +62,9 @@ class TaskOutcome:
         The grader's own error, if it raised (a bug in the kit, never the student's doing).
     seconds : float
         Wall time the worker spent.
+    phases : dict of str to float
+        Of ``seconds``: ``"grade"`` (the confined run, comparisons and diagnosis) and
+        ``"pictures"`` (drawing and PNG encoding), for the benchmark's profile.
     """
 
     student: str
@@ -69,6 +73,7 @@ class TaskOutcome:
     figures: dict
     failure: str | None
     seconds: float
+    phases: dict = field(default_factory=dict)
 
     @property
     def key(self) -> tuple[str, str]:
@@ -82,27 +87,49 @@ def run_task(task: GradeTask) -> TaskOutcome:
 
     started = time.monotonic()
     figures: dict[str, bytes] = {}
+    phases: dict[str, float] = {}
     try:
         with tempfile.TemporaryDirectory(prefix="grade-class-") as scratch:
             path = Path(scratch) / Path(task.filename).name
             path.write_bytes(task.content)
             result = grade_file(path, task.assignment, seed=task.seed)
-            if task.figures:
-                figures = _draw(result, Path(scratch) / "figures")
+        phases["grade"] = time.monotonic() - started
+        if task.figures:
+            drawing = time.monotonic()
+            figures = draw(result)
+            phases["pictures"] = time.monotonic() - drawing
         return TaskOutcome(task.student, task.assignment, result_to_json(result), figures, None,
-                           time.monotonic() - started)
+                           time.monotonic() - started, phases)
     except Exception:  # noqa: BLE001 - the batch goes on; the instructor reads the traceback
         return TaskOutcome(task.student, task.assignment, None, figures,
-                           traceback.format_exc(limit=8), time.monotonic() - started)
+                           traceback.format_exc(limit=8), time.monotonic() - started, phases)
 
 
-def _draw(result, directory: Path) -> dict[str, bytes]:
-    """The comparison pictures of ``result`` as PNG bytes, by function."""
-    from ..plots import save_figures
+def pictured(result) -> list:
+    """The functions of ``result`` whose comparison picture the feedback page shows.
 
-    directory.mkdir()
-    return {function: Path(png).read_bytes()
-            for function, png in save_figures(result, directory).items()}
+    Those that lost credit: their picture sets what came back beside what was expected. A
+    picture of a function with full marks would show the two lines on top of each other, and
+    concept questions have nothing to draw. Each picture costs about 40 ms, so a class of mostly
+    right answers gets its pages many times faster.
+    """
+    from ..concepts import CONCEPTS
+
+    concepts = {concept.name for concept in CONCEPTS.get(result.assignment, [])}
+    return [f for f in result.functions
+            if f.cases and not f.full_credit and f.function not in concepts]
+
+
+def draw(result) -> dict[str, bytes]:
+    """The comparison pictures of :func:`pictured` functions as PNG bytes, by function."""
+    from ..plots import figure_for, png_bytes
+
+    figures = {}
+    for function in pictured(result):
+        fig = figure_for(function)
+        if fig is not None:
+            figures[function.function] = png_bytes(fig)
+    return figures
 
 
 def run_task_plain(task: GradeTask) -> dict:

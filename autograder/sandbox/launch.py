@@ -1,6 +1,6 @@
 """Starting the confined child: bubblewrap where it works, resource limits alone where it does not.
 
-Three ways to start the child, tried in this order by ``confinement="auto"``:
+Ways to start the child; ``confinement="auto"`` tries the bubblewrap ones, then ``rlimits``:
 
 ``bubblewrap-root``
     The grader runs as root: bubblewrap runs privileged (no user namespace), builds the child's
@@ -10,6 +10,11 @@ Three ways to start the child, tried in this order by ``confinement="auto"``:
 ``bubblewrap-userns``
     Bubblewrap unprivileged, in a user namespace; when the grader is root it first drops to the
     run's uid in the pre-exec step. Needs every bound folder to be reachable by that uid.
+``forkserver``
+    A child forked by a running fork server (:mod:`autograder.sandbox.forkserver`): one
+    long-lived ``bubblewrap-root`` sandbox whose warm interpreter forks each launch's child,
+    which confines itself (its own namespaces, limits and uid) before it reads its job. Used
+    when the caller passes a server or one runs in this process; not tried by ``choose_backend``.
 ``rlimits``
     No bubblewrap: the same runner with resource limits, a new session, an empty environment,
     a private working folder and, as root, an unprivileged uid. It does not hide the disk, the

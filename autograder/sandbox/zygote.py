@@ -56,7 +56,8 @@ MS_RDONLY, MS_NOSUID, MS_NODEV, MS_NOEXEC = 1, 2, 4, 8
 MS_REMOUNT, MS_BIND, MS_REC, MS_PRIVATE = 32, 4096, 0x4000, 1 << 18
 PR_CAPBSET_DROP, PR_SET_CHILD_SUBREAPER = 24, 36
 #: Modules that submissions commonly import, imported once here so that children start warm.
-PRELOAD = ("math", "json", "numpy", "matplotlib", "matplotlib.pyplot", "autograder.student")
+PRELOAD = ("math", "json", "numpy", "matplotlib", "matplotlib.pyplot", "autograder.student",
+           "autograder.student.widgets", "autograder.student.animate")
 
 _libc = ctypes.CDLL(None, use_errno=True)
 
@@ -99,7 +100,13 @@ def _isolate(name, tmp_bytes):
     _mount(None, JOB, None, MS_BIND | MS_REMOUNT | MS_RDONLY | MS_NOSUID | MS_NODEV)
     _mount("tmpfs", JOBS, "tmpfs", MS_RDONLY | MS_NOSUID | MS_NODEV | MS_NOEXEC, "size=4k,mode=0755")
     _mount("tmpfs", "/tmp", "tmpfs", MS_NOSUID | MS_NODEV, f"size={int(tmp_bytes)},mode=1777")
-    _mount("proc", "/proc", "proc", MS_NOSUID | MS_NODEV | MS_NOEXEC, "hidepid=invisible")
+    # Only its own uid's processes; "invisible" needs Linux 5.8, "2" hides their details only.
+    for option in ("hidepid=invisible", "hidepid=2"):
+        try:
+            _mount("proc", "/proc", "proc", MS_NOSUID | MS_NODEV | MS_NOEXEC, option)
+            return
+        except OSError:
+            continue
 
 
 def _become(uid, gid):

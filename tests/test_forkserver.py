@@ -269,3 +269,22 @@ def test_grades_are_the_same_with_and_without_the_server(server, submission, tmp
 
     assert entries(served) == entries(alone)
     assert served.notes == alone.notes and served.confinement == alone.confinement
+
+
+def _start_in_a_worker():
+    server = start_fork_server()
+    return str(server.jobs_root), server.pid
+
+
+def test_a_pool_workers_server_ends_with_the_worker():
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+    from pathlib import Path
+
+    with ProcessPoolExecutor(1, mp_context=multiprocessing.get_context("fork")) as pool:
+        jobs_root, pid = pool.submit(_start_in_a_worker).result()
+    assert not Path(jobs_root).exists()
+    deadline = time.monotonic() + 5
+    while os.path.exists(f"/proc/{pid}") and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert not os.path.exists(f"/proc/{pid}")

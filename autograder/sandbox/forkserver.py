@@ -406,6 +406,10 @@ def start_fork_server(limits: Limits = Limits()) -> ForkServer | None:
         except ForkServerUnavailable:
             return None
         _SERVER = server
+        # A multiprocessing worker ends without atexit handlers, but with these finalizers.
+        import multiprocessing.util
+
+        multiprocessing.util.Finalize(server, server.close, exitpriority=10)
         return server
 
 

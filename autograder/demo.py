@@ -34,6 +34,16 @@ def example_class_module():
     return make_class
 
 
+def feedback_example(outcome):
+    """A feedback page worth opening first: one with a diagnosis, else any."""
+    diagnosed = sorted(outcome.pages[key] for key in outcome.pages
+                       for row in outcome.rows
+                       if (row.submission.student, row.submission.assignment) == key
+                       and row.result is not None
+                       and any(f.diagnosis for f in row.result.functions))
+    return diagnosed[0] if diagnosed else min(outcome.pages.values(), default=None)
+
+
 def run(args) -> int:
     from .classroom.cli import grade_class, where_text
 
@@ -48,9 +58,9 @@ def run(args) -> int:
     print()
     print(outcome.reports["summary"].read_text(encoding="utf-8"))
     print(where_text(outcome))
-    pages = sorted(outcome.pages.values())
-    if pages:
-        print(f"open a feedback page, e.g. {pages[0]}")
+    example = feedback_example(outcome)
+    if example is not None:
+        print(f"open a feedback page, e.g. {example}")
     print("nbgrader sees the same scores: cd "
           f"{course} && nbgrader export  (or formgrader, or nbgrader generate_feedback)")
     return 1 if outcome.failed else 0

@@ -32,6 +32,13 @@ from .task import GradeTask, TaskOutcome
 from .wire import result_from_json, result_to_json
 
 
+def late_note(sub: Submission) -> str:
+    """The sentence a late hand-in's page opens with (nbgrader's timestamps, the due date)."""
+    hours = sub.seconds_late / 3600
+    when = f"{hours:.1f} hours" if hours >= 1 else f"{sub.seconds_late / 60:.0f} minutes"
+    return f"Handed in {when} after the due date ({sub.duedate:%Y-%m-%d %H:%M} UTC)."
+
+
 class UsageError(Exception):
     """A problem with what was asked for (exit status 2), not with a submission."""
 
@@ -261,7 +268,8 @@ class _Writer:
         clock = self._lap("autograded", clock)
         if self.feedback:
             page = write_feedback_page(result, self.layout.feedback_page_dir(
-                sub.student, sub.assignment), done.figures)
+                sub.student, sub.assignment), done.figures, sub.student,
+                list(sub.notes) + ([late_note(sub)] if sub.late else []))
             self.outcome.pages[done.key] = page
             clock = self._lap("pages", clock)
         # The gradebook transaction first, then the journal: the journal never runs ahead.

@@ -91,9 +91,28 @@ def gradescope_results(rows: list[Row]) -> dict[tuple[str, str], dict]:
             for row in rows if row.result is not None}
 
 
+def attention_lines(rows: list[Row]) -> list[str]:
+    """One line per hand-in an instructor should open: the grader failed, the notebook was
+    missing from its folder or could not be read, or it came in late."""
+    out = []
+    for row in rows:
+        sub = row.submission
+        who = f"{sub.student}/{sub.assignment}"
+        if row.status == "failed":
+            out.append(f"{who}: the grader failed ({row.notes[-1] if row.notes else ''}); "
+                       "it is graded again on the next run")
+        elif row.status == "no-notebook":
+            out.append(f"{who}: the folder holds no {sub.notebook.name}; 0 in every cell")
+        elif row.result is not None and row.result.confinement == "not run":
+            out.append(f"{who}: the notebook could not be read; 0 in every cell")
+        if row.status != "missing" and sub.late:
+            out.append(f"{who}: handed in {sub.seconds_late / 3600:.1f} h late")
+    return out
+
+
 def summary_table(rows: list[Row], top: int = 8) -> str:
-    """The class summary as plain text: per assignment the mean of each function, and the most
-    common diagnoses."""
+    """The class summary as plain text: per assignment the mean of each function, the hand-ins
+    to look at, and the most common diagnoses."""
     lines: list[str] = []
     assignments = sorted({row.submission.assignment for row in rows}, key=course_order)
     for assignment in assignments:
@@ -129,6 +148,11 @@ def summary_table(rows: list[Row], top: int = 8) -> str:
                 common or "-",
             ))
         lines.extend(_aligned(table, numeric={1, 2, 3}))
+        lines.append("")
+    attention = attention_lines(rows)
+    if attention:
+        lines.append("Hand-ins to look at:")
+        lines.extend(f"  {line}" for line in attention)
         lines.append("")
     diagnoses = Counter(
         (f.diagnosis, row.submission.assignment, f.function)
@@ -175,13 +199,17 @@ def write_class_reports(rows: list[Row], reports: Path) -> dict[str, Path]:
     return paths
 
 
-def write_feedback_page(result: AssignmentResult, directory: Path,
-                        figures: dict[str, bytes]) -> Path:
+def write_feedback_page(result: AssignmentResult, directory: Path, figures: dict[str, bytes],
+                        student: str | None = None, notes: list[str] | None = None) -> Path:
     """One student's feedback page with its pictures saved beside it; returns the page's path.
 
     ``figures`` maps a function to its PNG; the functions that kept full marks have none (see
-    :func:`autograder.classroom.task.pictured`)."""
-    from ..feedback_html import write_page
+    :func:`autograder.classroom.task.pictured`). ``student`` goes into the page's title and
+    ``notes`` (about the hand-in itself, such as lateness) above the grader's own notes.
+    """
+    from dataclasses import replace
+
+    from ..feedback_html import render_page
 
     directory.mkdir(parents=True, exist_ok=True)
     for stale in directory.glob("*.png"):  # pictures of an earlier run's failures
@@ -194,6 +222,9 @@ def write_feedback_page(result: AssignmentResult, directory: Path,
         scratch.write_bytes(png)
         os.replace(scratch, image)
         images[function] = image
+    if notes:
+        result = replace(result, notes=list(notes) + list(result.notes))
+    title = f"{student} · {result.assignment}: feedback" if student else None
     page = directory / "index.html"
-    write_page(result, page, images)
+    _atomic_text(page, render_page(result, images, title=title))
     return page

@@ -256,3 +256,26 @@ def test_an_unknown_assignment_is_a_usage_error(built_course):
 
     with pytest.raises(UsageError, match="euler"):
         grade_class(built_course, assignments=["euler"], stream=io.StringIO())
+
+
+def test_pictures_show_only_the_functions_that_lost_credit(graded):
+    root, outcome = graded
+    result = _row(outcome, "dmitri", "slerp").result
+    lost = {f.function for f in result.functions if not f.full_credit and f.cases}
+    page = outcome.pages[("dmitri", "slerp")]
+    assert {p.stem for p in page.parent.glob("*.png")} == lost - {"SLERP_Q_TO_MINUS_Q",
+                                                                  "LERP_FASTEST_AT"}
+
+
+def test_a_late_hand_ins_page_says_it_was_late(graded):
+    root, outcome = graded
+    assert "after the due date" in outcome.pages[("elif", "clipping")].read_text()
+    assert "after the due date" not in outcome.pages[("ada", "clipping")].read_text()
+
+
+def test_grading_one_student_keeps_the_whole_class_in_the_reports(graded):
+    root, _ = graded
+    before = (root / "reports" / "grades.csv").read_text()
+    again = grade_class(root, students=["ada"], regrade=True, workers=1, stream=io.StringIO())
+    assert sorted(again.graded) == [("ada", "clipping"), ("ada", "slerp")]
+    assert (root / "reports" / "grades.csv").read_text() == before

@@ -167,12 +167,18 @@ def grade_class(
         raise UsageError(f"the gradebook {layout.db_url} holds none of the kit's assignments; "
                          "run `nbgrader generate_assignment` first")
     submissions = discover(layout, {a: known[a] for a in wanted}, students)
+    # The class reports cover the whole class: what this run does not grade comes from earlier
+    # runs, so grading one student does not shrink grades.csv to one line.
+    in_scope = {(s.student, s.assignment) for s in submissions}
+    others = [s for s in discover(layout, {a: known[a] for a in ASSIGNMENTS if a in known})
+              if (s.student, s.assignment) not in in_scope] if (assignments or students) else []
     run_id = f"{time.strftime('%Y%m%dT%H%M%S')}-{os.getpid()}"
     outcome = ClassRun(layout)
     with Journal(layout.journal, run_id) as journal, \
             open_gradebook(layout.db_url, layout.course_id) as gb:
         writer = _Writer(layout, gb, journal, feedback, seed, outcome)
         todo = writer.plan(submissions, regrade)
+        writer.recorded(others)
         progress = Progress(len(todo), stream)
         tasks = (writer.task(sub) for sub in todo)
         results: Iterator[TaskOutcome]
@@ -229,6 +235,20 @@ class _Writer:
                 continue
             todo.append(sub)
         return todo
+
+    def recorded(self, submissions: list[Submission]) -> None:
+        """Rows for submissions outside this run's scope, as earlier runs graded them (those
+        never graded, or changed since, are left out)."""
+        done = self.journal.done()
+        for sub in submissions:
+            key = (sub.student, sub.assignment)
+            if not sub.handed_in:
+                self.outcome.rows.append(Row(sub, "missing", notes=["nothing handed in"]))
+            elif key in done and done[key][0] == sub.digest(self.seed):
+                text = self.journal.result_json(*key)
+                result = None if text == "null" else result_from_json(text)
+                self.outcome.rows.append(Row(sub, "graded" if result is not None else
+                                             "no-notebook", result, list(sub.notes)))
 
     def task(self, sub: Submission) -> GradeTask:
         content = sub.notebook.read_bytes()

@@ -5,8 +5,10 @@ grading time. A :class:`ForkServer` starts, once, a bubblewrap sandbox built exa
 per-submission one (the same read-only binds, the same masking of installed copies of
 ``solutions`` and ``autograder``, no network, its own PID namespace, a read-only root, a private
 size-capped ``/tmp``), in which ``zygote.py`` (trusted runner code, never student code) imports
-NumPy, matplotlib (Agg) with ``matplotlib.pyplot``, the student-safe ``autograder.student``,
-``math`` and ``json``, and then forks one child per launch. The parent's launch logic is
+NumPy (with ``numpy.random``), matplotlib (Agg) with ``matplotlib.pyplot``, the student-safe
+``autograder.student`` (its widgets and animation modules too), ``math``, ``json``, SciPy's
+rotations and Shapely's geometry (what library-based submissions use), where they are installed,
+and then forks one child per launch. The parent's launch logic is
 unchanged (:class:`autograder.sandbox.launch.ForkServerBackend` is one more backend): it writes
 the job folder, owns the clock, reads the results file with its caps, and kills.
 
@@ -110,6 +112,9 @@ class ForkedChild:
         self.pid: int | None = None
         self.returncode: int | None = None
         self.left: bool | None = None
+        #: CPU seconds of the child itself (not of its own children) and of its kill helper.
+        self.cpu = 0.0
+        self.kill_cpu = 0.0
         self.started = threading.Event()
         self.exited = threading.Event()
         self.cleaned = threading.Event()
@@ -267,9 +272,11 @@ class ForkServer:
                     child.started.set()
                 elif op == "exited":
                     child.returncode = int(message["returncode"])
+                    child.cpu += float(message.get("cpu", 0.0))
                     child.exited.set()
                 elif op == "cleaned":
                     child.left = bool(message["left"])
+                    child.kill_cpu = float(message.get("cpu", 0.0))
                     child.cleaned.set()
         except (OSError, ValueError, KeyError, TypeError):
             pass

@@ -3,10 +3,13 @@
 For each assignment, the instructor's source notebook (``assignments/<a>/<a>.ipynb``) and the
 vectorised correct ``.py`` of the example corpus are graded ``--repeat`` times with
 :func:`autograder.grade.grade_file` in this (warm) process, first with a fresh sandbox per
-submission, then with a fork server. Printed per row: the median wall time and the mean CPU time
-per submission, the CPU counted everywhere it is spent: this process, the per-submission
-sandboxes (reaped children) and the fork server's sandbox (its processes and their reaped
-children).
+submission, then with a fork server. Printed per row: the median wall time per submission, and
+the mean CPU time per submission of this process (the grader) and of the sandbox.
+
+The sandbox's CPU is measured for the fork server only: it reaps its children, so their time
+adds up in its own account (``/proc/PID/stat``). A per-submission sandbox's processes are reaped
+inside bubblewrap's PID namespace and their time never reaches the grader's account: that
+column says ``n/a`` there, and the wall time is the comparison.
 """
 
 from __future__ import annotations
@@ -43,26 +46,28 @@ def _tree_cpu(root: int) -> float:
     return total
 
 
-def _cpu(server) -> float:
+def _grader_cpu() -> float:
     times = os.times()
-    here = times.user + times.system + times.children_user + times.children_system
-    return here + (_tree_cpu(server.pid) if server is not None and server.pid else 0.0)
+    return times.user + times.system
 
 
-def _measure(path: Path, assignment: str, repeat: int, server) -> tuple[float, float, float]:
+def _measure(path: Path, assignment: str, repeat: int, server):
+    """Median wall time, mean grader CPU and mean sandbox CPU (``None`` when not measurable)."""
     from autograder.grade import grade_file
 
     grade_file(path, assignment)  # warm: the cases, the reference answers, the imports
     walls = []
-    cpu_before = _cpu(server)
+    grader_before = _grader_cpu()
+    sandbox_before = _tree_cpu(server.pid) if server is not None else 0.0
     score = 0.0
     for _ in range(repeat):
         started = time.perf_counter()
         result = grade_file(path, assignment)
         walls.append(time.perf_counter() - started)
         score = result.score
-    cpu = (_cpu(server) - cpu_before) / repeat
-    return statistics.median(walls), cpu, score
+    grader = (_grader_cpu() - grader_before) / repeat
+    sandbox = ((_tree_cpu(server.pid) - sandbox_before) / repeat) if server is not None else None
+    return statistics.median(walls), grader, sandbox, score
 
 
 def main(argv=None) -> int:
@@ -81,15 +86,18 @@ def main(argv=None) -> int:
         module.write_text(vectorised.source, encoding="utf-8")
         rows.append((assignment, "notebook", REPO / "assignments" / assignment / f"{assignment}.ipynb"))
         rows.append((assignment, "vectorised.py", module))
-    print(f"{'assignment':<10} {'submission':<14} {'backend':<15} {'wall s':>7} {'cpu s':>7} {'score':>6}")
+    print(f"{'assignment':<10} {'submission':<14} {'backend':<15} {'wall s':>7} "
+          f"{'grader cpu s':>12} {'sandbox cpu s':>13} {'score':>6}")
     for label in ("per-submission", "forkserver"):
         server = start_fork_server() if label == "forkserver" else None
         if label == "forkserver" and server is None:
             print("the fork server cannot run here (not root, or no bubblewrap)")
             break
         for assignment, kind, path in rows:
-            wall, cpu, score = _measure(path, assignment, args.repeat, server)
-            print(f"{assignment:<10} {kind:<14} {label:<15} {wall:7.3f} {cpu:7.3f} {score:6.1f}")
+            wall, grader, sandbox, score = _measure(path, assignment, args.repeat, server)
+            shown = "n/a" if sandbox is None else f"{sandbox:.3f}"
+            print(f"{assignment:<10} {kind:<14} {label:<15} {wall:7.3f} {grader:12.3f} "
+                  f"{shown:>13} {score:6.1f}")
         stop_fork_server()
     return 0
 

@@ -18,14 +18,15 @@ JSON object per packet):
     ``U`` (no capability left, ``no_new_privs`` set by bubblewrap). Only then is the job file
     read, by :func:`child.run_job`. Answer ``{"op": "started", "id": N, "pid": P}``.
 ``{"op": "kill", "id": N, "uid": U}``
-    Fork a helper that becomes ``U`` and sends ``SIGKILL`` to every process of ``U`` until none
+    Unless no process of ``U`` is left already, fork a helper that becomes ``U`` and sends ``SIGKILL`` to every process of ``U`` until none
     is left (``kill(-1)`` reaches exactly the processes of its own uid, however they detached).
     Answer ``{"op": "cleaned", "id": N, "left": bool}`` when it is done.
 ``{"op": "ping"}``
     Answer ``{"op": "pong"}``.
 
-When a child ends, ``{"op": "exited", "id": N, "returncode": R}`` (``-signal`` when a signal
-killed it, as :mod:`subprocess` reports it). The server reaps every orphan of its children
+When a child ends, ``{"op": "exited", "id": N, "returncode": R, "cpu": S}`` (``-signal`` when
+a signal killed it, as :mod:`subprocess` reports it; ``S`` its CPU seconds; ``cleaned`` carries
+the helper's). The server reaps every orphan of its children
 (it is their subreaper). When the control socket closes, the server exits, and with it (the
 sandbox's PID namespace ending) every process still in the sandbox.
 """
@@ -56,8 +57,11 @@ MS_RDONLY, MS_NOSUID, MS_NODEV, MS_NOEXEC = 1, 2, 4, 8
 MS_REMOUNT, MS_BIND, MS_REC, MS_PRIVATE = 32, 4096, 0x4000, 1 << 18
 PR_CAPBSET_DROP, PR_SET_CHILD_SUBREAPER = 24, 36
 #: Modules that submissions commonly import, imported once here so that children start warm.
-PRELOAD = ("math", "json", "numpy", "matplotlib", "matplotlib.pyplot", "autograder.student",
-           "autograder.student.widgets", "autograder.student.animate")
+#: ``numpy.random`` is imported lazily by NumPy, and each child reseeds it: preloading it saves
+#: that import in every child. SciPy's rotations and Shapely are what library-based submissions use.
+PRELOAD = ("math", "json", "numpy", "numpy.random", "matplotlib", "matplotlib.pyplot",
+           "autograder.student", "autograder.student.widgets", "autograder.student.animate",
+           "scipy.spatial.transform", "shapely.geometry")
 
 _libc = ctypes.CDLL(None, use_errno=True)
 
@@ -234,16 +238,17 @@ def main(argv):
     def reap():
         while True:
             try:
-                pid, status = os.waitpid(-1, os.WNOHANG)
+                pid, status, usage = os.wait4(-1, os.WNOHANG)
             except ChildProcessError:
                 return
             if pid == 0:
                 return
+            cpu = usage.ru_utime + usage.ru_stime
             if pid in children:
-                send({"op": "exited", "id": children.pop(pid),
+                send({"op": "exited", "id": children.pop(pid), "cpu": cpu,
                       "returncode": os.waitstatus_to_exitcode(status)})
             elif pid in helpers:
-                send({"op": "cleaned", "id": helpers.pop(pid),
+                send({"op": "cleaned", "id": helpers.pop(pid), "cpu": cpu,
                       "left": os.waitstatus_to_exitcode(status) != 0})
 
     send({"op": "hello", "preloaded": loaded})
@@ -268,7 +273,11 @@ def main(argv):
             for fd in fds:
                 os.close(fd)
             continue
-        if op == "spawn" and len(fds) == 1:
+        if op != "spawn" or len(fds) != 1:
+            for fd in fds:
+                os.close(fd)
+            fds = []
+        if op == "spawn" and fds:
             sys.stdout.flush()
             pid = os.fork()
             if pid == 0:
@@ -277,6 +286,11 @@ def main(argv):
             children[pid] = order["id"]
             send({"op": "started", "id": order["id"], "pid": pid})
         elif op == "kill" and isinstance(order.get("uid"), int) and order["uid"] > 0:
+            reap()
+            if not _uid_pids(order["uid"], os.getpid()):
+                # Nothing of the uid is left (the usual end of a run): no helper is needed.
+                send({"op": "cleaned", "id": order["id"], "cpu": 0.0, "left": False})
+                continue
             pid = os.fork()
             if pid == 0:
                 control.detach()
@@ -285,8 +299,6 @@ def main(argv):
             helpers[pid] = order["id"]
         elif op == "ping":
             send({"op": "pong"})
-        for fd in fds if op != "spawn" or len(fds) != 1 else ():
-            os.close(fd)
 
 
 if __name__ == "__main__":

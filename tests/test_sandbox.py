@@ -316,3 +316,9 @@ def test_a_function_that_keeps_running_out_of_memory_is_not_called_again():
                calls=[Call(f"h{i}", "hog", (i,)) for i in range(4)])
     assert [run.outcomes[f"h{i}"].exception for i in range(2)] == ["MemoryError"] * 2
     assert "ran out of memory on 2 cases" in run.outcomes["h3"].message
+
+
+def test_a_submission_may_use_most_of_its_memory_limit():
+    # Under the fork server too: the preloaded modules do not count against the submission.
+    run = _run("def big():\n    return len(bytearray(700 << 20))\n", calls=[Call("b", "big")])
+    assert run.outcomes["b"].value == 700 << 20

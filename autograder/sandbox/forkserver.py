@@ -18,7 +18,9 @@ server's control socket included, so student code can neither talk to the server
 messages; its own mount namespace (the job folder read-only at ``/job`` but for its results file,
 the other jobs hidden, a fresh size-capped ``/tmp``, a ``/proc`` that shows only its uid's
 processes), its own IPC namespace and its own (empty, loopback down) network namespace; the run's
-resource limits (CPU, address space, processes, file size, open files, no core files); an empty
+resource limits (CPU, address space, processes, file size, open files, no core files; the
+address space of the preloaded modules is added to the memory limit, so that a submission may
+allocate as much as in a fresh child, which has imported only NumPy); an empty
 capability bounding set; and the run's own leased unprivileged uid and gid, with
 ``no_new_privs`` set. The child then runs the same runner as a per-submission child
 (:func:`child.run_job`).
@@ -173,6 +175,8 @@ class ForkServer:
         self.owner = os.getpid()
         self.dead = True
         self.preloaded: list[str] = []
+        #: Address space the preloaded modules take, added to each child's memory limit.
+        self.preload_bytes = 0
         self.jobs_root: Path | None = None
         self.starts = 0
         self._lock = threading.Lock()
@@ -237,6 +241,7 @@ class ForkServer:
             self.close()
             raise ForkServerUnavailable(f"the fork server did not start: {reason}")
         self.preloaded = list(hello["preloaded"])
+        self.preload_bytes = int(hello.get("preload_bytes", 0))
         self.starts += 1
         return self
 

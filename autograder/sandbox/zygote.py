@@ -14,7 +14,8 @@ JSON object per packet):
     (the control socket included); its own mount, IPC and network namespaces, in which
     ``/jobs/NAME`` appears read-only at ``/job`` (but for ``results.jsonl``), ``/jobs`` is
     hidden, ``/tmp`` is a fresh size-capped tmpfs and ``/proc`` shows only its own uid's
-    processes; the run's resource limits; an empty capability bounding set; then uid and gid
+    processes; the run's resource limits (the address space of the preloaded modules added to
+    the memory limit); an empty capability bounding set; then uid and gid
     ``U`` (no capability left, ``no_new_privs`` set by bubblewrap). Only then is the job file
     read, by :func:`child.run_job`. Answer ``{"op": "started", "id": N, "pid": P}``.
 ``{"op": "kill", "id": N, "uid": U}``
@@ -78,6 +79,15 @@ def _mount(source, target, fstype, flags, data=None):
                        encode(data)), f"mount {target}")
 
 
+def _address_space():
+    """This process's address space, in bytes (``VmSize``)."""
+    with open("/proc/self/status", "rb") as handle:
+        for line in handle:
+            if line.startswith(b"VmSize:"):
+                return int(line.split()[1]) * 1024
+    return 0
+
+
 def _preload():
     """Import the common modules (Agg backend for matplotlib); the names that worked."""
     loaded = []
@@ -125,7 +135,7 @@ def _become(uid, gid):
         raise OSError("could not drop privileges")
 
 
-def _child(order, out_fd, control, here, child_module, limits_module):
+def _child(order, out_fd, control, here, child_module, limits_module, preload_bytes):
     """The forked child: confine it, then run the job. Never returns."""
     try:
         os.setsid()
@@ -143,6 +153,9 @@ def _child(order, out_fd, control, here, child_module, limits_module):
             raise ValueError("a malformed order")
         fields = {k: v for k, v in order["limits"].items()
                   if k in limits_module.Limits.__dataclass_fields__}
+        # The preloaded modules are the server's, not the submission's: its memory budget is
+        # on top of them, as a fresh child's is on top of the interpreter and NumPy.
+        fields["memory_bytes"] = int(fields.get("memory_bytes", 1 << 30)) + preload_bytes
         limits = limits_module.Limits(**fields)
         _isolate(name, limits.tmp_bytes)
         limits_module.apply_rlimits(limits)
@@ -219,8 +232,10 @@ def main(argv):
     # The runner's modules are not the submission's business (nor are their usual names).
     sys.modules["_rotkit_child"] = sys.modules.pop("child")
     sys.modules["_rotkit_limits"] = sys.modules.pop("limits")
-    child_module.enter(config, here)
+    child_module.enter(config, here)  # the runner's wire, and with it NumPy, as in a fresh child
+    before = _address_space()
     loaded = _preload()
+    preload_bytes = max(0, _address_space() - before)
     import gc
 
     gc.collect()
@@ -251,7 +266,7 @@ def main(argv):
                 send({"op": "cleaned", "id": helpers.pop(pid), "cpu": cpu,
                       "left": os.waitstatus_to_exitcode(status) != 0})
 
-    send({"op": "hello", "preloaded": loaded})
+    send({"op": "hello", "preloaded": loaded, "preload_bytes": preload_bytes})
     while True:
         ready, _, _ = select.select([control, wake_r], [], [])
         if wake_r in ready:
@@ -281,7 +296,8 @@ def main(argv):
             sys.stdout.flush()
             pid = os.fork()
             if pid == 0:
-                _child(order, fds[0], control, here, child_module, limits_module)
+                _child(order, fds[0], control, here, child_module, limits_module,
+                       preload_bytes)
             os.close(fds[0])
             children[pid] = order["id"]
             send({"op": "started", "id": order["id"], "pid": pid})

@@ -207,6 +207,38 @@ def test_a_run_whose_server_dies_is_still_graded_with_a_note():
         assert pids_of_uid(run.uid) == []
 
 
+def test_a_run_whose_fresh_server_dies_too_ends_in_a_sandbox_of_its_own():
+    with ForkServer() as server:
+        def kill_twice():
+            time.sleep(0.6)
+            os.killpg(server.pid, signal.SIGKILL)
+            deadline = time.monotonic() + 20
+            while server.starts < 2 and time.monotonic() < deadline:
+                time.sleep(0.02)
+            time.sleep(0.5)
+            os.killpg(server.pid, signal.SIGKILL)
+        killer = threading.Thread(target=kill_twice)
+        killer.start()
+        run = run_program(_program("import time\ntime.sleep(1.5)\n", "def f():\n    return 12\n"),
+                          [Call("f", "f")], LIMITS, server=server)
+        killer.join()
+    assert run.outcomes["f"].value == 12
+    assert run.backend == "bubblewrap-root"
+    assert any("sandbox of its own" in note for note in run.notes)
+    assert pids_of_uid(run.uid) == []
+
+
+def test_a_server_is_not_used_by_a_process_it_does_not_belong_to(server):
+    pid = os.fork()
+    if pid == 0:
+        run = run_program(_program("def f():\n    return 13\n"), [Call("f", "f")], LIMITS,
+                          server=server)
+        os._exit(0 if (run.backend, run.outcomes["f"].value) == ("bubblewrap-root", 13) else 1)
+    _, status = os.waitpid(pid, 0)
+    assert os.waitstatus_to_exitcode(status) == 0
+    assert _run(server, "def g():\n    return 9\n", calls=[Call("g", "g")]).outcomes["g"].value == 9
+
+
 def test_the_process_wide_server_serves_auto_and_is_started_once():
     try:
         first = start_fork_server()

@@ -355,6 +355,8 @@ class ForkServer:
 
     def backend(self) -> ForkServerBackend:
         """A backend for one run, with its own leased uid (released by the run)."""
+        if self.owner != os.getpid():
+            raise ForkServerUnavailable("this fork server belongs to another process")
         if self.dead:
             self.start()
         uid, lock = lease_uid()

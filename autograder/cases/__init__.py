@@ -22,7 +22,8 @@ from typing import Any
 
 from .. import ASSIGNMENTS
 
-__all__ = ["DEFAULT_SEED", "Case", "case", "load", "expected", "reference_function"]
+__all__ = ["DEFAULT_SEED", "Case", "case", "in_contract_order", "load", "expected",
+           "reference_function", "seed_or_default"]
 
 #: The seed of the hidden random cases when no per-student seed is given.
 DEFAULT_SEED = 2003
@@ -88,6 +89,17 @@ def case(function: str, label: str, *args, kwargs: dict | None = None, visible: 
         raises=raises,
         about=about,
     )
+
+
+def seed_or_default(seed: int | None) -> int:
+    """The seed of the hidden random cases: ``seed``, or :data:`DEFAULT_SEED` for ``None``."""
+    return DEFAULT_SEED if seed is None else int(seed)
+
+
+def in_contract_order(every: list[Case], functions: dict[str, float]) -> list[Case]:
+    """``every`` sorted by function in the order of ``functions`` (stable within a function)."""
+    order = list(functions)
+    return sorted(every, key=lambda c: order.index(c.function))
 
 
 def _plain(value: Any) -> Any:

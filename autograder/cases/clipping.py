@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import DEFAULT_SEED, Case, case
+from . import Case, case, in_contract_order, seed_or_default
 
 __all__ = ["FUNCTIONS", "PARAMETERS", "cases"]
 
@@ -176,7 +176,5 @@ def cases(seed: int | None = None) -> list[Case]:
     seed : int or None
         Seed of the hidden random cases; ``None`` means the default seed.
     """
-    seed = DEFAULT_SEED if seed is None else int(seed)
-    every = _outcode_cases() + _line_cases() + _polygon_cases() + _random_cases(seed)
-    order = list(FUNCTIONS)
-    return sorted(every, key=lambda c: order.index(c.function))
+    every = _outcode_cases() + _line_cases() + _polygon_cases() + _random_cases(seed_or_default(seed))
+    return in_contract_order(every, FUNCTIONS)

@@ -12,7 +12,7 @@ import math
 import numpy as np
 
 from ..compare import euler_matrix
-from . import DEFAULT_SEED, Case, case
+from . import Case, case, in_contract_order, seed_or_default
 
 __all__ = ["FUNCTIONS", "PARAMETERS", "ORDERS", "cases"]
 
@@ -234,9 +234,7 @@ def cases(seed: int | None = None) -> list[Case]:
     seed : int or None
         Seed of the hidden random cases; ``None`` means the default seed.
     """
-    seed = DEFAULT_SEED if seed is None else int(seed)
     every = (_axis_cases() + _euler_to_matrix_cases() + _matrix_to_euler_cases()
              + _gimbal_lock_cases() + _camera_cases() + _orthonormalize_cases()
-             + _random_cases(seed))
-    order = list(FUNCTIONS)
-    return sorted(every, key=lambda c: order.index(c.function))
+             + _random_cases(seed_or_default(seed)))
+    return in_contract_order(every, FUNCTIONS)

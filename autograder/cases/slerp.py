@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from . import DEFAULT_SEED, Case, case
+from . import Case, case, in_contract_order, seed_or_default
 
 __all__ = ["FUNCTIONS", "PARAMETERS", "cases", "COINCIDENT_DOT"]
 
@@ -121,7 +121,5 @@ def cases(seed: int | None = None) -> list[Case]:
     seed : int or None
         Seed of the hidden random cases; ``None`` means the default seed.
     """
-    seed = DEFAULT_SEED if seed is None else int(seed)
-    every = _handpicked() + _random_cases(seed)
-    order = list(FUNCTIONS)
-    return sorted(every, key=lambda c: order.index(c.function))
+    every = _handpicked() + _random_cases(seed_or_default(seed))
+    return in_contract_order(every, FUNCTIONS)

@@ -83,6 +83,7 @@ class TaskOutcome:
 def run_task(task: GradeTask) -> TaskOutcome:
     """Grade one submission; never raises (a grader failure comes back as ``failure``)."""
     from ..grade import grade_file
+    from ..sandbox import start_fork_server
     from .wire import result_to_json
 
     started = time.monotonic()
@@ -92,6 +93,9 @@ def run_task(task: GradeTask) -> TaskOutcome:
         with tempfile.TemporaryDirectory(prefix="grade-class-") as scratch:
             path = Path(scratch) / Path(task.filename).name
             path.write_bytes(task.content)
+            # One warm, confined sandbox per worker process (pool or Dask) forks each
+            # submission's child; it is restarted if it died, and None where it cannot run.
+            start_fork_server()
             result = grade_file(path, task.assignment, seed=task.seed)
         phases["grade"] = time.monotonic() - started
         if task.figures:

@@ -321,7 +321,7 @@ Run the lectures yourself with <code>jupyter lab lectures/</code> from a clone o
 """
 
 
-def build(out: Path, only: list[str] | None = None, timeout: int = 600, jobs: int = 2,
+def build(out: Path, only: list[str] | None = None, timeout: int = 180, jobs: int = 1,
           reveal_prefix: str | None = None) -> Path:
     """Execute the lectures and write the site and slides under ``out``; returns ``out``.
 
@@ -388,8 +388,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, required=True, help="folder for the site and slides")
     parser.add_argument("--only", nargs="+", metavar="LECTURE",
                         help="build only these lectures (names as in course.toml)")
-    parser.add_argument("--timeout", type=int, default=600, help="seconds allowed per cell")
-    parser.add_argument("--jobs", type=int, default=2, help="lectures executed at once")
+    parser.add_argument("--timeout", type=int, default=180, help="seconds allowed per cell")
+    # One at a time by default: kernels started at the same moment over TCP can race for a port
+    # and leave the build waiting on a kernel that never answers (seen once in a clean clone).
+    parser.add_argument("--jobs", type=int, default=1, help="lectures executed at once")
     parser.add_argument("--reveal-prefix", help="a local reveal.js folder or a URL to one")
     args = parser.parse_args(argv)
     try:

@@ -397,6 +397,9 @@ class Bubblewrap(Backend):
         for path in ETC_FILES:
             if os.path.exists(path):
                 args += ["--ro-bind", path, path]
+        # The private /tmp goes first, so that an interpreter under /tmp (a checkout there) is
+        # bound on top of it rather than hidden by it.
+        args += ["--perms", "1777", "--size", str(limits.tmp_bytes), "--tmpfs", "/tmp"]
         roots = python_roots()
         made: set[str] = set()
         for root in roots:
@@ -414,9 +417,7 @@ class Bubblewrap(Backend):
                      "--bind", str(job_dir / "results.jsonl"), f"{JOB_MOUNT}/results.jsonl"]
         for bind in binds:
             args += list(bind)
-        args += ["--proc", "/proc", "--dev", "/dev",
-                 "--perms", "1777", "--size", str(limits.tmp_bytes), "--tmpfs", "/tmp",
-                 "--chdir", "/tmp", "--"]
+        args += ["--proc", "/proc", "--dev", "/dev", "--chdir", "/tmp", "--"]
         return args + command
 
     def build(self, job_dir: Path, limits: Limits) -> Launch:

@@ -104,6 +104,19 @@ def _preload():
 
 # -- one child --------------------------------------------------------------------------------
 
+def _roots_under_tmp():
+    """The interpreter's folders that lie under /tmp, outermost only."""
+    candidates = {sys.prefix, sys.base_prefix, sys.exec_prefix, sys.base_exec_prefix,
+                  os.path.dirname(sys.executable)}
+    candidates |= {os.path.realpath(path) for path in candidates}
+    roots = []
+    for path in sorted(candidates, key=len):
+        if path.startswith("/tmp/") and not any(path.startswith(r + "/") or path == r
+                                                for r in roots):
+            roots.append(path)
+    return roots
+
+
 def _isolate(name, tmp_bytes):
     """Own mount, IPC and network namespaces: the job at /job, a fresh /tmp, /jobs hidden."""
     _check(_libc.unshare(CLONE_NEWNS | CLONE_NEWIPC | CLONE_NEWNET), "unshare")
@@ -113,7 +126,15 @@ def _isolate(name, tmp_bytes):
     _mount(f"{folder}/results.jsonl", f"{JOB}/results.jsonl", None, MS_BIND)
     _mount(None, JOB, None, MS_BIND | MS_REMOUNT | MS_RDONLY | MS_NOSUID | MS_NODEV)
     _mount("tmpfs", JOBS, "tmpfs", MS_RDONLY | MS_NOSUID | MS_NODEV | MS_NOEXEC, "size=4k,mode=0755")
+    # The fresh /tmp would hide an interpreter that lives under /tmp (a checkout there): keep a
+    # handle on its folders, then bind them back, read-only, on top of the new /tmp.
+    kept = [(path, os.open(path, os.O_PATH | os.O_DIRECTORY)) for path in _roots_under_tmp()]
     _mount("tmpfs", "/tmp", "tmpfs", MS_NOSUID | MS_NODEV, f"size={int(tmp_bytes)},mode=1777")
+    for path, handle in kept:
+        os.makedirs(path, mode=0o755, exist_ok=True)
+        _mount(f"/proc/self/fd/{handle}", path, None, MS_BIND | MS_REC)
+        _mount(None, path, None, MS_BIND | MS_REMOUNT | MS_RDONLY | MS_NOSUID | MS_NODEV)
+        os.close(handle)
     # Only its own uid's processes; "invisible" needs Linux 5.8, "2" hides their details only.
     for option in ("hidepid=invisible", "hidepid=2"):
         try:

@@ -2,6 +2,7 @@
 
 import os
 import signal
+import sys
 import textwrap
 import threading
 import time
@@ -101,7 +102,15 @@ def test_runs_at_once_cannot_see_each_others_files_or_processes(server):
         looking = pool.submit(_run, server, looker, calls=[Call("l", "look")])
         tmp, jobs, processes = looking.result().outcomes["l"].value
         assert holding.result().outcomes["h"].value == 1
-    assert tmp == [] and jobs == [] and len(processes) == 1
+    assert "mine.txt" not in tmp and set(tmp) <= _interpreter_folders_in_tmp()
+    assert jobs == [] and len(processes) == 1
+
+
+def _interpreter_folders_in_tmp() -> set[str]:
+    """The top folders of /tmp that hold this interpreter (a checkout under /tmp), which every
+    child sees, read-only."""
+    prefixes = {sys.prefix, sys.base_prefix, os.path.dirname(sys.executable)}
+    return {path.split("/")[2] for path in prefixes if path.startswith("/tmp/")}
 
 
 def test_signalling_the_parent_pid_1_and_everything_harms_only_the_submission(server):

@@ -368,7 +368,7 @@ def write_handin(root: Path, handin: Handin) -> None:
 
 
 def make_class(dest: Path, students: list[str] | None = None, roster: dict | None = None,
-               course_ready: bool = False) -> Path:
+               course_ready: bool = False, assignments=ASSIGNMENTS) -> Path:
     """Build the course, its release and the example class at ``dest``; returns the course root.
 
     Parameters
@@ -381,15 +381,19 @@ def make_class(dest: Path, students: list[str] | None = None, roster: dict | Non
         The roster (default :data:`ROSTER`).
     course_ready : bool
         ``dest`` already holds the course with its release (skip building it).
+    assignments : sequence of str, optional
+        Only these assignments (default: all four).
     """
     roster = roster or load_roster()
-    root = Path(dest).resolve() if course_ready else build_course(Path(dest))
+    root = Path(dest).resolve() if course_ready else build_course(Path(dest), assignments)
     set_due_dates(root, roster["due"])
     handins = plan(roster)
     kinds = {}
     for student in students or roster["students"]:
         kinds[student] = {}
         for assignment, handin in handins[student].items():
+            if assignment not in assignments:
+                continue
             write_handin(root, handin)
             kinds[student][assignment] = handin.kind
     (root / KINDS_FILE).write_text(json.dumps(kinds, indent=1, sort_keys=True) + "\n")

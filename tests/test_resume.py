@@ -25,14 +25,8 @@ KILLS_PER_RUN = 3
 
 @pytest.fixture(scope="module")
 def small_class(tmp_path_factory):
-    root = make_class.build_course(tmp_path_factory.mktemp("built") / "course", ASSIGNMENTS)
-    roster = make_class.load_roster()
-    make_class.set_due_dates(root, roster["due"])
-    plan = make_class.plan(roster)
-    for student in STUDENTS:
-        for assignment in ASSIGNMENTS:
-            make_class.write_handin(root, plan[student][assignment])
-    return root
+    return make_class.make_class(tmp_path_factory.mktemp("built") / "course", students=STUDENTS,
+                                 assignments=ASSIGNMENTS)
 
 
 def _start(root):

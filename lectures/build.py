@@ -58,7 +58,7 @@ from pathlib import Path
 import jinja2
 import jupytext
 import nbformat
-from nbclient import NotebookClient
+from autograder.authoring.headless import SlicedNotebookClient
 from nbclient.exceptions import CellExecutionError, CellTimeoutError, DeadKernelError
 from nbconvert import HTMLExporter, SlidesExporter
 
@@ -219,7 +219,7 @@ async def execute(unit: Unit, nb: nbformat.NotebookNode, timeout: int) -> nbform
         Naming the lecture and the cell, on an exception in a cell, a cell that runs longer than
         ``timeout`` seconds or a kernel that dies.
     """
-    client = NotebookClient(
+    client = SlicedNotebookClient(
         nb,
         timeout=timeout,
         kernel_name=KERNEL,

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import nbformat
 import pytest
-from nbclient import NotebookClient
+from autograder.authoring.headless import SlicedNotebookClient
 
 from autograder import ASSIGNMENTS
 from autograder.specs import load
@@ -80,7 +80,7 @@ def execute(nb, folder: Path, bundle: Path):
         PYTHONPATH=str(bundle),
     )
     try:
-        NotebookClient(nb, timeout=120, kernel_name="python3", resources={"metadata": {"path": str(folder)}}).execute()
+        SlicedNotebookClient(nb, timeout=120, kernel_name="python3", resources={"metadata": {"path": str(folder)}}).execute()
     finally:
         os.environ.clear()
         os.environ.update(saved)

@@ -185,6 +185,19 @@ def test_nothing_is_drawn_while_grading(monkeypatch):
     assert lerp_speed.lerp_slerp_sliders(never, never) is None
 
 
+@pytest.mark.parametrize("execution", ["autograde", "validate"])
+def test_nbgrader_runs_get_the_static_pictures_without_sliders(monkeypatch, capsys, execution):
+    # nbgrader sets NBGRADER_EXECUTION while it runs a notebook; no one can drag there.
+    pytest.importorskip("ipywidgets")
+    monkeypatch.setenv("NBGRADER_EXECUTION", execution)
+    assert double_cover.double_cover_sliders(quat_from_axis_angle, quat_to_matrix) is None
+    assert lerp_speed.lerp_slerp_sliders(nlerp, slerp) is None
+    assert sliders.interactive(lambda turn: None, turn=("turn", 0.0, 1.0, 0.5, 0.5)) is None
+    assert capsys.readouterr().out == ""
+    assert double_cover.double_cover_picture(quat_from_axis_angle, quat_to_matrix) is not None
+    assert lerp_speed.lerp_slerp_picture(nlerp, slerp) is not None
+
+
 def test_the_lectures_draw_with_the_same_code():
     sys.path.insert(0, str(LECTURES))
     try:

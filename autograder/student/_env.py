@@ -18,6 +18,16 @@ def grading() -> bool:
     return os.environ.get(GRADING_VARIABLE, "") == "1"
 
 
+#: Set by nbgrader while it autogrades or validates a notebook (to ``"autograde"`` or
+#: ``"validate"``), so that a notebook can leave out what only a person at the screen uses.
+NBGRADER_VARIABLE = "NBGRADER_EXECUTION"
+
+
+def nbgrader_running() -> bool:
+    """Whether nbgrader is executing the notebook (``nbgrader autograde`` or ``validate``)."""
+    return os.environ.get(NBGRADER_VARIABLE, "") in ("autograde", "validate")
+
+
 def in_notebook() -> bool:
     """Whether the code runs in a Jupyter kernel that can show HTML (a ZMQ shell).
 

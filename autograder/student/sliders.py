@@ -27,8 +27,15 @@ def interactive(function: Callable, **sliders):
     Returns
     -------
     ipywidgets.interactive or None
-        The widget (already displayed), or None without ipywidgets.
+        The widget (already displayed); None without ipywidgets, and while nbgrader autogrades
+        or validates the notebook.
     """
+    from ._env import nbgrader_running
+
+    if nbgrader_running():
+        # No one can drag a slider there, and after a cell opens widgets nbgrader's executor
+        # (nbclient) sometimes misses the cell's reply and waits out its whole cell timeout.
+        return None
     try:
         import ipywidgets
         from IPython.display import display
@@ -64,7 +71,8 @@ def figure_sliders(make_figure: Callable, **sliders):
     Returns
     -------
     ipywidgets.interactive or None
-        The widget (already displayed); None without ipywidgets and while grading.
+        The widget (already displayed); None without ipywidgets, while grading and while
+        nbgrader autogrades or validates.
     """
     from ._env import grading
 

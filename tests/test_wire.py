@@ -31,6 +31,13 @@ ROUND_TRIPS = {
     "int64-scalar": np.int64(-4),
     "bool-scalar": np.bool_(True),
     "set-of-names": frozenset({"x", "z"}),
+    # Lists and tuples of plain scalars are sent as they are; NaN or a huge int among them
+    # still takes the tagged path.
+    "point-list": [0.5, -2.0, 3.0],
+    "list-with-nan": [1.0, math.nan, -math.inf],
+    "scalar-tuple": (1.0, 2, True, None),
+    "list-with-a-huge-int": [10**30, 1],
+    "float-array-without-nan": np.array([[0.25, -1.0], [3.0, 4.5]]),
 }
 
 
@@ -119,6 +126,16 @@ def test_the_refusal_names_the_type():
 
     with pytest.raises(wire.WireError, match="Secret"):
         wire.encode(Secret())
+
+
+def test_a_lying_float_among_plain_ones_is_sent_as_its_real_value():
+    assert wire.loads(wire.dumps([1.0, _LyingFloat(2.5), 3.0])) == [1.0, 2.5, 3.0]
+    assert wire.loads(wire.dumps((1.0, _LyingFloat(2.5)))) == (1.0, 2.5)
+
+
+def test_a_list_of_too_many_plain_floats_is_refused():
+    with pytest.raises(wire.WireError, match="too many elements"):
+        wire.encode([0.5] * (wire.MAX_ELEMENTS + 1))
 
 
 def test_a_self_referencing_list_is_stopped_by_the_depth_cap():

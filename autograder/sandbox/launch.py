@@ -242,7 +242,10 @@ def lease_uid() -> tuple[int, int]:
                 busy.add(os.stat(f"/proc/{entry}").st_uid)
             except OSError:
                 continue
-    for uid in random.sample(SANDBOX_UIDS, len(SANDBOX_UIDS)):
+    # From a random place onwards (graders side by side rarely meet), without shuffling all.
+    start = random.randrange(len(SANDBOX_UIDS))
+    for k in range(len(SANDBOX_UIDS)):
+        uid = SANDBOX_UIDS[(start + k) % len(SANDBOX_UIDS)]
         if uid in busy:
             continue
         fd = os.open(UID_LOCKS / str(uid), os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o600)

@@ -8,7 +8,7 @@ and the class summary all read. They hold decoded values only (numbers, NumPy ar
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from typing import Any
 
 #: Outcomes of one case, in the order a reader cares about them.
@@ -153,18 +153,31 @@ def result_to_json(result: AssignmentResult) -> str:
     tuples stay tuples, NaN survives, and a dict a submission returned stays a dict of pairs, so
     no returned value can pass itself off as a tag.
     """
-    from dataclasses import asdict
-
     from . import wire
 
-    return json.dumps(wire.encode(asdict(result), max_elements=MAX_RESULT_ELEMENTS),
+    return json.dumps(wire.encode(_as_plain(result), max_elements=MAX_RESULT_ELEMENTS),
                       allow_nan=False, separators=(",", ":"))
+
+
+def _fields(record) -> dict:
+    return {f.name: getattr(record, f.name) for f in fields(record)}
+
+
+def _as_plain(result: AssignmentResult) -> dict:
+    """``dataclasses.asdict(result)`` without its deep copy of every value: the encoder that
+    reads this builds new data anyway, and the values are plain (inputs, answers, messages)."""
+    functions = []
+    for function in result.functions:
+        plain = _fields(function)
+        plain["cases"] = [_fields(case) for case in function.cases]
+        functions.append(plain)
+    plain = _fields(result)
+    plain["functions"] = functions
+    return plain
 
 
 def result_from_json(text: str) -> AssignmentResult:
     """The :class:`AssignmentResult` that :func:`result_to_json` wrote."""
-    from dataclasses import fields
-
     from . import wire
 
     data = wire.decode(json.loads(text), max_elements=MAX_RESULT_ELEMENTS)

@@ -50,6 +50,7 @@ MAX_BYTES = 4 << 20
 MAX_STRING = 100_000
 #: Most decimal digits of an integer.
 MAX_INT_DIGITS = 400
+_SMALL_INT = 10**18
 
 #: The dtype kinds that arrays and NumPy scalars may have: bool, signed, unsigned, float, complex.
 ARRAY_KINDS = "biufc"
@@ -95,7 +96,8 @@ def _encode_array(value: np.ndarray, budget: _Budget):
         raise WireError(f"an array of dtype {dtype.str!r} (only numeric or boolean arrays are sent)")
     budget.take(int(base.size))
     items = np.ndarray.tolist(base)
-    if dtype.kind in "fc":
+    # Only NaN and infinities need tags: a float array without them is its plain nested lists.
+    if dtype.kind == "c" or (dtype.kind == "f" and not np.isfinite(base).all()):
         items = _encode_nested(items, base.ndim, dtype.kind)
     return {"__ndarray__": items, "dtype": dtype.name, "shape": [int(n) for n in base.shape]}
 
@@ -139,6 +141,13 @@ def _encode(value, depth: int, budget: _Budget):
         return value
     # type(), not isinstance(): an object may fake __class__, a type cannot.
     cls = type(value)
+    # The exact builtin types first (most of what is sent: names, messages, numbers).
+    if cls is str:
+        if len(value) > MAX_STRING:
+            raise WireError(f"a string of more than {MAX_STRING} characters")
+        return value
+    if cls is float:
+        return _encode_float(value)
     if issubclass(cls, np.ndarray):
         return _encode_array(value, budget)
     if issubclass(cls, np.generic):
@@ -162,9 +171,15 @@ def _encode(value, depth: int, budget: _Budget):
         return text
     if issubclass(cls, list):
         items = [list.__getitem__(value, i) for i in range(list.__len__(value))]
+        if _plain_scalars(items):
+            budget.take(len(items))
+            return items
         return [_encode(item, depth - 1, budget) for item in items]
     if issubclass(cls, tuple):
         items = [tuple.__getitem__(value, i) for i in range(tuple.__len__(value))]
+        if _plain_scalars(items):
+            budget.take(len(items))
+            return {"__tuple__": items}
         return {"__tuple__": [_encode(item, depth - 1, budget) for item in items]}
     if issubclass(cls, (set, frozenset)):
         # A concept answer may be a set of names ({"x", "z"}); it travels as a tagged list.
@@ -176,6 +191,22 @@ def _encode(value, depth: int, budget: _Budget):
         return {"__dict__": [[_encode(k, depth - 1, budget), _encode(v, depth - 1, budget)]
                              for k, v in pairs]}
     raise WireError(f"a {_type_name(value)}, which is not plain data")
+
+
+def _plain_scalars(items: list) -> bool:
+    """Whether every item is exactly a finite ``float``, a small ``int``, a ``bool`` or ``None``
+    (a point, a row of numbers): such items are sent as they are, without a call per item."""
+    for item in items:
+        cls = type(item)
+        if cls is float:
+            if not math.isfinite(item):
+                return False
+        elif cls is int:
+            if not -_SMALL_INT < item < _SMALL_INT:
+                return False
+        elif cls is not bool and item is not None:
+            return False
+    return True
 
 
 def _encode_scalar(value: np.generic):

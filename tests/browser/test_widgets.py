@@ -241,20 +241,9 @@ def test_the_euler_viewer_moves_the_wrong_way_until_the_rig_is_fixed(student_lab
     assert kit_console_errors(page) == []
 
 
-def test_the_lerp_against_slerp_sliders_redraw_the_students_curves_in_jupyterlab(
-        student_lab, student_dir):
-    """The slerp notebook's sliders are live ipywidgets: moving one redraws the figure."""
-    from solutions import slerp as reference
-
-    lab, page = student_lab
-    functions = ("nlerp", "quat_pow", "slerp")
-    fill_solutions(student_dir / "slerp" / "slerp.ipynb", reference, functions)
-    notebook = Notebook.open(page, lab, "slerp/slerp.ipynb")
-    notebook.run_all(notebook.setup_indices())
-    notebook.run_all(notebook.index(grade_id=name) for name in functions)
-    notebook.run(notebook.index(startswith="from autograder.student.lerp_speed import"))
-    sliders_cell = notebook.index(startswith="sliders = lerp_slerp_sliders(")
-    notebook.run(sliders_cell)
+def _press_a_slider_and_see_the_figure_redrawn(page, notebook, sliders_cell):
+    """Arrow keys on the first slider of ``sliders_cell``'s output: its readout moves up and the
+    figure below is drawn again; then no error and no console message of the kit."""
     output = notebook.output(sliders_cell)
     handle = output.locator(".widget-slider .noUi-handle").first
     handle.wait_for()
@@ -275,5 +264,41 @@ def test_the_lerp_against_slerp_sliders_redraw_the_students_curves_in_jupyterlab
     assert float(readout.inner_text()) > float(before_value)
     wait_for_kernel_idle(page)                  # each key press redraws; the last one too
     assert notebook.errors_in(sliders_cell) == ""
-    screenshot(page, "slerp-sliders")
     assert kit_console_errors(page) == []
+
+
+def test_the_lerp_against_slerp_sliders_redraw_the_students_curves_in_jupyterlab(
+        student_lab, student_dir):
+    """The slerp notebook's sliders are live ipywidgets: moving one redraws the figure."""
+    from solutions import slerp as reference
+
+    lab, page = student_lab
+    functions = ("nlerp", "quat_pow", "slerp")
+    fill_solutions(student_dir / "slerp" / "slerp.ipynb", reference, functions)
+    notebook = Notebook.open(page, lab, "slerp/slerp.ipynb")
+    notebook.run_all(notebook.setup_indices())
+    notebook.run_all(notebook.index(grade_id=name) for name in functions)
+    notebook.run(notebook.index(startswith="from autograder.student.lerp_speed import"))
+    sliders_cell = notebook.index(startswith="sliders = lerp_slerp_sliders(")
+    notebook.run(sliders_cell)
+    _press_a_slider_and_see_the_figure_redrawn(page, notebook, sliders_cell)
+    screenshot(page, "slerp-sliders")
+
+
+def test_the_double_cover_sliders_turn_the_students_q_and_minus_q_in_jupyterlab(
+        student_lab, student_dir):
+    """The arcball notebook's double-cover sliders are live: a new angle redraws q and −q,
+    each turned by the student's own quat_from_axis_angle and quat_to_matrix."""
+    from solutions import arcball as reference
+
+    lab, page = student_lab
+    functions = ("quat_from_axis_angle", "quat_to_matrix")
+    fill_solutions(student_dir / "arcball" / "arcball.ipynb", reference, functions)
+    notebook = Notebook.open(page, lab, "arcball/arcball.ipynb")
+    notebook.run_all(notebook.setup_indices())
+    notebook.run_all(notebook.index(grade_id=name) for name in functions)
+    notebook.run(notebook.index(startswith="from autograder.student.double_cover import"))
+    sliders_cell = notebook.index(startswith="sliders = double_cover_sliders(")
+    notebook.run(sliders_cell)
+    _press_a_slider_and_see_the_figure_redrawn(page, notebook, sliders_cell)
+    screenshot(page, "arcball-double-cover-sliders")

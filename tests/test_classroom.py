@@ -246,6 +246,19 @@ def test_nbgrader_generate_feedback_renders_the_kits_verdict(graded):
     assert "Kit grader:" in html
 
 
+def test_every_autograded_notebook_is_a_valid_notebook_as_nbformat_writes_it(graded):
+    import nbformat
+
+    root, _ = graded
+    written = sorted((root / "autograded").glob("*/*/*.ipynb"))
+    assert written
+    for path in written:
+        text = path.read_text(encoding="utf-8")
+        nb = nbformat.reads(text, as_version=4)
+        nbformat.validate(nb)
+        assert text == nbformat.writes(nb) + "\n", path   # byte for byte as nbformat.write
+
+
 def test_a_second_run_grades_nothing_again(graded):
     root, _ = graded
     again = grade_class(root, workers=1, stream=io.StringIO())

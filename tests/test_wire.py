@@ -169,13 +169,19 @@ def test_an_integer_with_too_many_digits_is_refused():
     '{"__ndarray__": [1, "a"], "dtype": "float64", "shape": [2]}',
     '{"__ndarray__": [300], "dtype": "uint8", "shape": [1]}',
     '{"__ndarray__": [1], "dtype": "float64", "shape": [-1]}',
+    '{"__ndarray__": [true, 1.0], "dtype": "float64", "shape": [2]}',
+    '{"__ndarray__": [1.5, 2], "dtype": "int64", "shape": [2]}',
+    '{"__ndarray__": [1, 0], "dtype": "bool", "shape": [2]}',
+    '{"__ndarray__": [[1.0, 2.0], [3.0, 4.0]], "dtype": "float64", "shape": [4]}',
+    '{"__ndarray__": [[1.0, 2.0], [3.0, 4.0], [5.0, 6.0]], "dtype": "float64", "shape": [2, 3]}',
     '{"__float__": "pi"}',
     '{"__tuple__": [1], "extra": 2}',
     '{"plain": "object"}',
     "NaN",
     "[1, 2",
 ], ids=["pickle-tag", "object-dtype", "string-dtype", "shape-too-small", "ragged", "string-in-array",
-        "out-of-range", "negative-shape", "unknown-float", "extra-key", "untagged-object",
+        "out-of-range", "negative-shape", "bool-in-float-array", "float-in-int-array",
+        "int-in-bool-array", "matrix-as-vector", "rows-and-columns-swapped", "unknown-float", "extra-key", "untagged-object",
         "bare-nan", "truncated"])
 def test_messages_that_are_not_tagged_plain_data_are_rejected(text):
     with pytest.raises(wire.WireError):

@@ -69,11 +69,12 @@ def read_notebook(content: bytes | None):
         data = json.loads(content.decode("utf-8"))
         if not isinstance(data, dict) or count_cells(data) > MAX_CELLS:
             return None
-        nb = nbformat.reads(json.dumps(_encodable(data)), as_version=4)
-        nbformat.validate(nb)
+        invalid: dict = {}   # nbformat.reads validates once and only logs; this keeps the error
+        nb = nbformat.reads(json.dumps(_encodable(data)), as_version=4,
+                            capture_validation_error=invalid)
     except Exception:  # noqa: BLE001 - any unreadable notebook is replaced, not fatal
         return None
-    return nb
+    return None if invalid else nb
 
 
 def _encodable(value):
@@ -87,8 +88,17 @@ def _encodable(value):
     return value
 
 
-def sanitize(nb, cells: dict[str, SourceCell]) -> tuple[object, frozenset[str]]:
+def sanitize(nb, cells: dict[str, SourceCell], in_place: bool = False
+             ) -> tuple[object, frozenset[str]]:
     """nbgrader's sanitising steps on a handed-in notebook.
+
+    Parameters
+    ----------
+    nb : NotebookNode
+    cells : dict
+        :func:`source_cells` of the notebook.
+    in_place : bool
+        Change ``nb`` itself (a notebook the caller just read) instead of a copy.
 
     Returns
     -------
@@ -98,7 +108,8 @@ def sanitize(nb, cells: dict[str, SourceCell]) -> tuple[object, frozenset[str]]:
     """
     from nbgrader import utils
 
-    nb = copy.deepcopy(nb)
+    if not in_place:
+        nb = copy.deepcopy(nb)
     seen: set[str] = set()
     kept = []
     unchanged = set()
@@ -217,7 +228,7 @@ def build(
         nb = nbformat.read(str(release), as_version=4)
         notes.insert(0, "The handed-in notebook could not be read; this is the released "
                         "notebook, shown with the scores it earned.")
-    nb, unchanged = sanitize(nb, cells)
+    nb, unchanged = sanitize(nb, cells, in_place=True)
     annotate(nb, result, notes)
     return nb, unchanged
 
@@ -232,7 +243,9 @@ def write(nb, path: Path, timestamp: str | None = None) -> None:
 
     path.parent.mkdir(parents=True, exist_ok=True)
     scratch = path.with_name(f".{path.name}.tmp")
-    nbformat.write(nb, str(scratch))
+    # Written as nbformat writes, without validating a third time: the notebook was validated
+    # when it was read (or is the release notebook), and sanitising and the verdicts keep it so.
+    scratch.write_text(nbformat.v4.writes(nb) + "\n", encoding="utf-8")
     os.replace(scratch, path)
     if timestamp is not None:
         stamp = path.parent / "timestamp.txt"

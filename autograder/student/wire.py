@@ -242,6 +242,16 @@ def _decode(data, depth: int, budget: _Budget):
     if depth < 0:
         raise WireError("the value is nested too deeply")
     budget.take()
+    cls = type(data)
+    if cls is str:
+        return data
+    if cls is float:
+        if not math.isfinite(data):
+            raise WireError("a bare non-finite float")
+        return data
+    if cls is list and _plain_scalars(data):
+        budget.take(len(data))
+        return list(data)
     if data is None or isinstance(data, (bool, str)):
         return data
     if isinstance(data, int):
@@ -354,8 +364,12 @@ def _array_from(items, dtype: np.dtype, shape: list, budget: _Budget) -> np.ndar
     size = math.prod(shape)
     if size > budget.left:
         raise WireError("the array has too many elements")
-    flat: list = []
-    _flatten(items, len(shape), dtype.kind, flat, budget)
+    flat = _plain_flat(items, shape, dtype.kind)
+    if flat is not None:
+        budget.take(size)
+    else:
+        flat = []
+        _flatten(items, len(shape), dtype.kind, flat, budget)
     if len(flat) != size:
         raise WireError("array data that does not match its shape")
     _check_nesting(items, shape)
@@ -363,6 +377,32 @@ def _array_from(items, dtype: np.dtype, shape: list, budget: _Budget) -> np.ndar
         return np.array(flat, dtype=dtype).reshape(shape)
     except (OverflowError, ValueError) as exc:
         raise WireError(f"array data that does not fit dtype {dtype.name}") from exc
+
+
+#: Per dtype kind, the exact types an array's items may have on the fast path (anything else,
+#: a tagged NaN included, goes item by item through :func:`_flatten`).
+_PLAIN_ITEMS = {"f": (float, int), "i": (int,), "u": (int,), "b": (bool,)}
+
+
+def _plain_flat(items, shape: list, kind: str) -> list | None:
+    """The items of a vector's or a matrix's nested lists in order, when each is of a plain type
+    for ``kind`` (finite floats) and the nesting matches ``shape``; None otherwise."""
+    allowed = _PLAIN_ITEMS.get(kind)
+    if allowed is None or not 1 <= len(shape) <= 2:
+        return None
+    rows = [items] if len(shape) == 1 else items
+    if type(rows) is not list or (len(shape) == 2 and len(rows) != shape[0]):
+        return None
+    flat = []
+    for row in rows:
+        if type(row) is not list or len(row) != shape[-1]:
+            return None
+        for item in row:
+            cls = type(item)
+            if cls not in allowed or (cls is float and not math.isfinite(item)):
+                return None
+        flat.extend(row)
+    return flat
 
 
 def _check_nesting(items, shape: list) -> None:

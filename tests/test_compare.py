@@ -222,3 +222,17 @@ def test_same_lets_nan_agree_with_nan():
 
 def test_unknown_kind_is_a_failed_verdict():
     assert not compare("no-such-kind", 1, 1).ok
+
+
+def test_the_text_of_a_value_follows_numpys_print_options_though_it_is_kept():
+    from autograder.student.compare import _cached_array_line, _fmt
+
+    value = np.array([0.5, -2.0])
+    plain = _fmt(value)
+    assert _fmt(value) == plain == "[ 0.5, -2. ]"
+    with np.printoptions(sign="+"):
+        assert _fmt(value) == "[+0.5, -2. ]"
+    assert _fmt(value) == plain
+    _cached_array_line.cache_clear()
+    _fmt(np.zeros(1000))              # a large answer is written out, never kept
+    assert _cached_array_line.cache_info().currsize == 0

@@ -16,7 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 from scipy.spatial.transform import Rotation  # noqa: E402
 
 from autograder.authoring.notebook_sync import notebook_path  # noqa: E402
-from autograder.student import double_cover, lerp_speed, sliders  # noqa: E402
+from autograder.student import double_cover, gimbal_picture, lerp_speed, sliders  # noqa: E402
 from solutions.arcball import quat_from_axis_angle, quat_to_matrix  # noqa: E402
 from solutions.slerp import nlerp, slerp  # noqa: E402
 
@@ -183,6 +183,7 @@ def test_nothing_is_drawn_while_grading(monkeypatch):
     assert double_cover.double_cover_sliders(never, never) is None
     assert lerp_speed.lerp_slerp_picture(never, never) is None
     assert lerp_speed.lerp_slerp_sliders(never, never) is None
+    assert gimbal_picture((0.3, 0.4, 0.2), "xyz") is None
 
 
 @pytest.mark.parametrize("execution", ["autograde", "validate"])

@@ -23,6 +23,7 @@ True
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 from dataclasses import dataclass
@@ -104,15 +105,38 @@ def _fmt(value: Any, digits: int = 6) -> str:
             array = np.asarray(value)
             if array.dtype.kind != "c":   # complex stays complex: its imaginary part shows
                 array = array.astype(float)
-            text = np.array2string(array, precision=digits, suppress_small=True,
-                                   separator=", ", max_line_width=10_000)
-            return text.replace("\n", "")
+            if array.size > CACHED_ELEMENTS:
+                return _array_line(array, digits)
+            # The same expected values (and right answers) are written again for every
+            # submission: the text of a small array is kept per value, digits and NumPy's
+            # print options.
+            options = repr(sorted(np.get_printoptions().items(), key=lambda item: item[0]))
+            return _cached_array_line(array.tobytes(), array.dtype.str, array.shape, digits,
+                                      options)
         except (TypeError, ValueError):
             pass
     if isinstance(value, float):
         return f"{value:.{digits}g}"
     text = repr(value)
     return text if len(text) <= 80 else text[:77] + "..."
+
+
+#: Arrays of at most this many elements have their text cached (vectors, matrices, polygons).
+CACHED_ELEMENTS = 64
+
+
+def _array_line(array: np.ndarray, digits: int) -> str:
+    """``np.array2string`` of ``array`` on one line (see :func:`_fmt`)."""
+    text = np.array2string(array, precision=digits, suppress_small=True, separator=", ",
+                           max_line_width=10_000)
+    return text.replace("\n", "")
+
+
+@functools.lru_cache(maxsize=4096)
+def _cached_array_line(data: bytes, dtype: str, shape: tuple, digits: int, options: str) -> str:
+    """:func:`_array_line` of the array ``data`` holds; ``options`` (NumPy's print options as
+    text) is part of the key only."""
+    return _array_line(np.frombuffer(data, dtype=dtype).reshape(shape), digits)
 
 
 def _fmt_both(expected: Any, returned: Any) -> tuple[str, str]:

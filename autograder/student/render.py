@@ -491,9 +491,14 @@ def gimbal_picture(angles, order: str = "xyz", size: float = 3.6, title: str | N
 
     Returns
     -------
-    matplotlib.figure.Figure
-        Shows itself as PNG when it is a cell's last value.
+    matplotlib.figure.Figure or None
+        Shows itself as PNG when it is a cell's last value; None while grading, when nothing
+        is drawn.
     """
+    from ._env import grading
+
+    if grading():
+        return None
     angles = np.asarray(angles, dtype=float)
     axes_3d = gimbal_axes(angles, order)
     # A fixed oblique camera: world -> picture (x right, y up), depth along the third row.

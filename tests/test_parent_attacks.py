@@ -28,7 +28,7 @@ import pytest
 
 from autograder.feedback_html import render_page
 from autograder.grade import grade_file, to_gradescope
-from autograder.student.plots import draw
+from autograder.student.plots import draw, pictured
 from autograder.student.report import result_from_json, result_to_json
 from examples import corpus, make_class
 from tests.parent_attacks import builders
@@ -105,6 +105,9 @@ def check_outputs(result) -> dict:
     assert len(stored) <= MAX_RESULTS_BYTES
     assert result_from_json(stored).score == result.score
     figures = draw(result)
+    # Every function that lost credit gets its picture, whatever the hand-in returned or said
+    # (a "$x^^2$" answer is drawn as written, never parsed as TeX).
+    assert set(figures) == {f.function for f in pictured(result)}
     page = render_page(result, figures)
     page.encode("utf-8")   # strict: a lone surrogate would raise here
     assert not LIVE_MARKUP.search(page)

@@ -1126,7 +1126,7 @@ def figure_for(function_result: FunctionResult, visible_only: bool = False) -> F
         return None
     # Overflow and NaN in a submission's numbers are expected here; they are reported in the
     # panels, so NumPy's warnings about them would only be noise (errstate is thread-local).
-    with np.errstate(all="ignore"):
+    with np.errstate(all="ignore"), rc_context(_TEXT_AS_WRITTEN):
         return _figure(function_result, cases, visible_only)
 
 
@@ -1223,10 +1223,15 @@ class _ReusedRendererCanvas(FigureCanvasAgg):
         return renderer
 
 
+#: Every text drawn as written, set while a figure is made and while it is drawn (tick labels
+#: are made then). The kit's own texts hold no ``$``, so a ``$`` came from a submission
+#: (``"$x^^2$"``), and mathtext must not parse it: it raises at render time on broken TeX.
+_TEXT_AS_WRITTEN = {"text.parse_math": False, "text.usetex": False}
+
 #: Glyphs drawn as their outlines are, without FreeType's autohinter: the autohinter is about a
 #: third of the drawing time of these text-heavy pictures, and at their 7-9 point sizes the text
 #: reads as well without it.
-_PNG_RC = {"text.hinting": "no_hinting"}
+_PNG_RC = {"text.hinting": "no_hinting", **_TEXT_AS_WRITTEN}
 
 
 def png_bytes(fig: Figure) -> bytes:
@@ -1257,18 +1262,6 @@ def pictured(result: AssignmentResult) -> list[FunctionResult]:
             if f.cases and f.picture is not None and not f.full_credit]
 
 
-def _plain_text(fig: Figure) -> None:
-    """Every text of the figure drawn as written: the kit's own texts hold no ``$``, so a
-    ``$`` came from a submission (``"$x^^2$"``), and mathtext must not parse it (it raises at
-    render time on broken TeX)."""
-    from matplotlib.text import Text
-
-    for text in fig.findobj(Text):
-        if "$" in text.get_text():
-            text.set_parse_math(False)
-            text.set_usetex(False)
-
-
 def draw(result: AssignmentResult) -> dict[str, bytes]:
     """The pictures of the :func:`pictured` functions as PNG bytes, by function name.
 
@@ -1279,7 +1272,6 @@ def draw(result: AssignmentResult) -> dict[str, bytes]:
         try:
             fig = figure_for(function_result)
             if fig is not None:
-                _plain_text(fig)
                 figures[function_result.function] = png_bytes(fig)
         except Exception:  # noqa: BLE001 - a picture must never stop the feedback
             continue

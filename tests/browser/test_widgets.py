@@ -267,20 +267,30 @@ def _press_a_slider_and_see_the_figure_redrawn(page, notebook, sliders_cell):
     assert kit_console_errors(page) == []
 
 
+def _run_up_to_the_sliders(student_lab, student_dir, assignment, reference, functions,
+                           imports, sliders):
+    """Open ``assignment``'s notebook with ``functions`` answered from ``reference``, run its set-up,
+    those answers, the cell starting with ``imports`` and the one starting with ``sliders``;
+    returns the page, the notebook and the sliders cell's index."""
+    lab, page = student_lab
+    fill_solutions(student_dir / assignment / f"{assignment}.ipynb", reference, functions)
+    notebook = Notebook.open(page, lab, f"{assignment}/{assignment}.ipynb")
+    notebook.run_all(notebook.setup_indices())
+    notebook.run_all(notebook.index(grade_id=name) for name in functions)
+    notebook.run(notebook.index(startswith=imports))
+    sliders_cell = notebook.index(startswith=sliders)
+    notebook.run(sliders_cell)
+    return page, notebook, sliders_cell
+
+
 def test_the_lerp_against_slerp_sliders_redraw_the_students_curves_in_jupyterlab(
         student_lab, student_dir):
     """The slerp notebook's sliders are live ipywidgets: moving one redraws the figure."""
     from solutions import slerp as reference
 
-    lab, page = student_lab
-    functions = ("nlerp", "quat_pow", "slerp")
-    fill_solutions(student_dir / "slerp" / "slerp.ipynb", reference, functions)
-    notebook = Notebook.open(page, lab, "slerp/slerp.ipynb")
-    notebook.run_all(notebook.setup_indices())
-    notebook.run_all(notebook.index(grade_id=name) for name in functions)
-    notebook.run(notebook.index(startswith="from autograder.student.lerp_speed import"))
-    sliders_cell = notebook.index(startswith="sliders = lerp_slerp_sliders(")
-    notebook.run(sliders_cell)
+    page, notebook, sliders_cell = _run_up_to_the_sliders(
+        student_lab, student_dir, "slerp", reference, ("nlerp", "quat_pow", "slerp"),
+        "from autograder.student.lerp_speed import", "sliders = lerp_slerp_sliders(")
     _press_a_slider_and_see_the_figure_redrawn(page, notebook, sliders_cell)
     screenshot(page, "slerp-sliders")
 
@@ -291,14 +301,8 @@ def test_the_double_cover_sliders_turn_the_students_q_and_minus_q_in_jupyterlab(
     each turned by the student's own quat_from_axis_angle and quat_to_matrix."""
     from solutions import arcball as reference
 
-    lab, page = student_lab
-    functions = ("quat_from_axis_angle", "quat_to_matrix")
-    fill_solutions(student_dir / "arcball" / "arcball.ipynb", reference, functions)
-    notebook = Notebook.open(page, lab, "arcball/arcball.ipynb")
-    notebook.run_all(notebook.setup_indices())
-    notebook.run_all(notebook.index(grade_id=name) for name in functions)
-    notebook.run(notebook.index(startswith="from autograder.student.double_cover import"))
-    sliders_cell = notebook.index(startswith="sliders = double_cover_sliders(")
-    notebook.run(sliders_cell)
+    page, notebook, sliders_cell = _run_up_to_the_sliders(
+        student_lab, student_dir, "arcball", reference, ("quat_from_axis_angle", "quat_to_matrix"),
+        "from autograder.student.double_cover import", "sliders = double_cover_sliders(")
     _press_a_slider_and_see_the_figure_redrawn(page, notebook, sliders_cell)
     screenshot(page, "arcball-double-cover-sliders")

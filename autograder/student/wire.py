@@ -50,6 +50,7 @@ MAX_BYTES = 4 << 20
 MAX_STRING = 100_000
 #: Most decimal digits of an integer.
 MAX_INT_DIGITS = 400
+#: Integers below this in size are sent and read as they are, without the digit count.
 _SMALL_INT = 10**18
 
 #: The dtype kinds that arrays and NumPy scalars may have: bool, signed, unsigned, float, complex.
@@ -364,15 +365,15 @@ def _array_from(items, dtype: np.dtype, shape: list, budget: _Budget) -> np.ndar
     size = math.prod(shape)
     if size > budget.left:
         raise WireError("the array has too many elements")
-    flat = _plain_flat(items, shape, dtype.kind)
+    flat = _plain_flat(items, shape, dtype.kind)   # its nesting is checked as it is read
     if flat is not None:
         budget.take(size)
     else:
         flat = []
         _flatten(items, len(shape), dtype.kind, flat, budget)
-    if len(flat) != size:
-        raise WireError("array data that does not match its shape")
-    _check_nesting(items, shape)
+        if len(flat) != size:
+            raise WireError("array data that does not match its shape")
+        _check_nesting(items, shape)
     try:
         return np.array(flat, dtype=dtype).reshape(shape)
     except (OverflowError, ValueError) as exc:

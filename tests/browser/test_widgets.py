@@ -269,9 +269,9 @@ def _press_a_slider_and_see_the_figure_redrawn(page, notebook, sliders_cell):
 
 def _run_up_to_the_sliders(student_lab, student_dir, assignment, reference, functions,
                            imports, sliders):
-    """Open ``assignment``'s notebook with ``functions`` answered from ``reference``, run its set-up,
-    those answers, the cell starting with ``imports`` and the one starting with ``sliders``;
-    returns the page, the notebook and the sliders cell's index."""
+    """Open ``assignment``'s notebook with ``functions`` answered from ``reference``; run its
+    set-up, those answers, the cell starting with ``imports`` and the one starting with
+    ``sliders``; returns the page, the notebook and the sliders cell's index."""
     lab, page = student_lab
     fill_solutions(student_dir / assignment / f"{assignment}.ipynb", reference, functions)
     notebook = Notebook.open(page, lab, f"{assignment}/{assignment}.ipynb")

@@ -297,10 +297,7 @@ class _Writer:
             digest = sub.digest(self.seed, content) if content is not None else sub.digest(
                 self.seed)
             if key in done and done[key][0] == digest and key in in_gradebook:
-                text = self.journal.result_json(*key)
-                result = None if text == "null" else result_from_json(text)
-                status = "graded" if result is not None else "no-notebook"
-                self.outcome.rows.append(Row(sub, status, result, list(sub.notes)))
+                self.outcome.rows.append(self._journal_row(sub))
                 continue
             if content is None and refused is None:
                 self._no_notebook(sub, digest)
@@ -321,10 +318,15 @@ class _Writer:
             if not sub.handed_in:
                 self.outcome.rows.append(Row(sub, "missing", notes=["nothing handed in"]))
             elif key in done and done[key][0] == sub.digest(self.seed):
-                text = self.journal.result_json(*key)
-                result = None if text == "null" else result_from_json(text)
-                self.outcome.rows.append(Row(sub, "graded" if result is not None else
-                                             "no-notebook", result, list(sub.notes)))
+                self.outcome.rows.append(self._journal_row(sub))
+
+    def _journal_row(self, sub: Submission) -> Row:
+        """The row of a submission an earlier run graded, from its journal entry: as that run
+        wrote it, the note of a folder without the notebook included."""
+        text = self.journal.result_json(sub.student, sub.assignment)
+        if text == "null":
+            return Row(sub, "no-notebook", None, list(sub.notes) + [_no_notebook_note(sub)])
+        return Row(sub, "graded", result_from_json(text), list(sub.notes))
 
     def task(self, sub: Submission) -> GradeTask:
         content, refused = sub.read()
@@ -341,8 +343,8 @@ class _Writer:
         """A folder without the notebook: every cell scores 0, as nbgrader does."""
         self._stage(sub, None, digest, "null")
         self.outcome.graded.append((sub.student, sub.assignment))
-        self.outcome.rows.append(Row(sub, "no-notebook", None, list(sub.notes) + [
-            f"no {sub.notebook.name} in the handed-in folder"]))
+        self.outcome.rows.append(Row(sub, "no-notebook", None,
+                                     list(sub.notes) + [_no_notebook_note(sub)]))
 
     def _lap(self, phase: str, since: float) -> float:
         now = time.monotonic()
@@ -423,3 +425,7 @@ class _Writer:
             self.outcome.changes.append(sections.Change(
                 key[0], key[1], self.only, before, after.score, after.points))
         return result
+
+
+def _no_notebook_note(sub: Submission) -> str:
+    return f"no {sub.notebook.name} in the handed-in folder"

@@ -58,6 +58,9 @@ def _error(message: str) -> int:
 
 
 def run(args: argparse.Namespace) -> int:
+    from .imports import without_iri_grammars
+
+    without_iri_grammars()
     from .grade import grade_file
     from .results_json import to_gradescope
 

@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import TextIO
 
 from .. import ASSIGNMENTS
+from ..imports import without_iri_grammars
 from . import autograded
 from .discover import (Submission, course_order, discover, gradebook_assignments,
                        refused_students)
@@ -31,7 +32,7 @@ from .progress import Progress
 from .reports import Row, write_class_reports, write_feedback_page
 from . import sections
 from ..libraries import course_policies, policy_for
-from .runner import default_workers, run_dask, run_local
+from .runner import LocalPool, default_workers, run_dask
 from .task import GradeTask, TaskOutcome
 from ..student.report import result_from_json, result_to_json
 from ..text import printable
@@ -172,6 +173,20 @@ def grade_class(
         a ``function`` without ``regrade`` or of no assignment, or a ``rotkit.toml`` that does
         not read.
     """
+    without_iri_grammars()
+    # The local workers start first: their warm-up overlaps reading the course and nbgrader's
+    # import here (seconds, on a small class most of the wait).
+    pool = None if scheduler else LocalPool(workers or default_workers())
+    try:
+        return _grade_class(course_dir, assignments, students, pool, scheduler, seed, feedback,
+                            regrade, reports, stream, function)
+    finally:
+        if pool is not None:
+            pool.close()
+
+
+def _grade_class(course_dir, assignments, students, pool, scheduler, seed, feedback, regrade,
+                 reports, stream, function) -> ClassRun:
     layout = load_layout(course_dir, reports)
     try:
         policies = course_policies(layout.root)
@@ -219,7 +234,7 @@ def grade_class(
         if scheduler:
             results = run_dask(tasks, scheduler)
         else:
-            results = run_local(tasks, workers or default_workers())
+            results = pool.run(tasks)
         try:
             for result in results:
                 progress.step(writer.finish(result))

@@ -58,29 +58,70 @@ def _worker_start(parent: int) -> None:
     warm_up()
 
 
-def run_local(tasks: Iterable[GradeTask], workers: int) -> Iterator[TaskOutcome]:
-    """Run ``tasks`` on ``workers`` local processes; yields each outcome as it finishes.
+def _started() -> int:
+    """The first task of a :class:`LocalPool`: makes the pool start its workers now."""
+    return os.getpid()
 
-    With one worker the tasks run in this process, one after another (each student's code still
-    runs confined in its own child).
+
+class LocalPool:
+    """Local worker processes, started as soon as this is made, that grade tasks.
+
+    Starting the workers is most of a small run's wait: each imports the grader and starts its
+    fork server (about two seconds of one core). Making the pool before the coordinator opens
+    the gradebook lets the two overlap. With one worker the tasks run in this process, one
+    after another (each student's code still runs confined in its own child).
+
+    Parameters
+    ----------
+    workers : int
+        Processes to grade on.
+
+    Notes
+    -----
+    Use it as a context manager, or call :meth:`close`. A pool that never graded is closed
+    without waiting for its workers to finish warming up.
     """
-    if workers <= 1:
-        warm_up()
-        for task in tasks:
-            yield run_task(task)
-        return
-    pending = iter(tasks)
-    context = multiprocessing.get_context("fork" if os.name == "posix" else "spawn")
-    start = dict(initializer=_worker_start, initargs=(os.getpid(),))
-    executor = ProcessPoolExecutor(workers, mp_context=context, **start)
-    try:
+
+    def __init__(self, workers: int):
+        self.workers = workers
+        self._used = False
+        self._context = multiprocessing.get_context("fork" if os.name == "posix" else "spawn")
+        self._executor = self._start() if workers > 1 else None
+
+    def _start(self) -> ProcessPoolExecutor:
+        executor = ProcessPoolExecutor(self.workers, mp_context=self._context,
+                                       initializer=_worker_start, initargs=(os.getpid(),))
+        # Under "fork" the first task launches every worker, each running the initializer.
+        executor.submit(_started)
+        return executor
+
+    def __enter__(self) -> "LocalPool":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def close(self) -> None:
+        if self._executor is not None:
+            self._executor.shutdown(wait=self._used, cancel_futures=True)
+            self._executor = None
+
+    def run(self, tasks: Iterable[GradeTask]) -> Iterator[TaskOutcome]:
+        """Grade ``tasks``; yields each outcome as it finishes."""
+        self._used = True
+        if self._executor is None:
+            warm_up()
+            for task in tasks:
+                yield run_task(task)
+            return
+        pending = iter(tasks)
         running = {}
         while True:
-            while len(running) < workers * IN_FLIGHT_PER_WORKER:
+            while len(running) < self.workers * IN_FLIGHT_PER_WORKER:
                 task = next(pending, None)
                 if task is None:
                     break
-                running[executor.submit(run_task, task)] = task
+                running[self._executor.submit(run_task, task)] = task
             if not running:
                 return
             done, _ = wait(running, return_when=FIRST_COMPLETED)
@@ -97,10 +138,18 @@ def run_local(tasks: Iterable[GradeTask], workers: int) -> Iterator[TaskOutcome]
                 for task in running.values():
                     yield _failed(task, "the grading worker process died")
                 running.clear()
-                executor.shutdown(wait=False, cancel_futures=True)
-                executor = ProcessPoolExecutor(workers, mp_context=context, **start)
-    finally:
-        executor.shutdown(wait=True, cancel_futures=True)
+                self._executor.shutdown(wait=False, cancel_futures=True)
+                self._executor = self._start()
+
+
+def run_local(tasks: Iterable[GradeTask], workers: int) -> Iterator[TaskOutcome]:
+    """Run ``tasks`` on ``workers`` local processes; yields each outcome as it finishes.
+
+    With one worker the tasks run in this process, one after another (each student's code still
+    runs confined in its own child).
+    """
+    with LocalPool(workers) as pool:
+        yield from pool.run(tasks)
 
 
 def run_dask(tasks: Iterable[GradeTask], address: str) -> Iterator[TaskOutcome]:

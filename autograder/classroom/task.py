@@ -212,9 +212,16 @@ def outcome_from_plain(data: dict) -> TaskOutcome:
 
 
 def warm_up() -> None:
-    """Import the grader and its pictures once per worker process, before the first task."""
+    """Import the grader and its pictures, and start the fork server, once per worker process,
+    before the first task."""
+    from ..imports import without_iri_grammars
+
+    without_iri_grammars()
     import matplotlib
 
     matplotlib.use("Agg")
     from .. import grade  # noqa: F401
+    from ..sandbox import start_fork_server
     from ..student import plots  # noqa: F401
+
+    start_fork_server()

@@ -98,6 +98,7 @@ class Runner:
         self.library_of = {}
         #: the libraries seen during the current call
         self.seen = set()
+        self.trace = self.make_trace()
         self.builtin_names = {
             name for name, obj in vars(builtins).items()
             if isinstance(obj, type) and issubclass(obj, BaseException)
@@ -139,27 +140,33 @@ class Runner:
         self.signal(signal.SIGALRM, signal.SIG_IGN)
 
     # -- libraries -----------------------------------------------------------------------------
-    def trace(self, frame, event, arg):
+    def make_trace(self):
         """The global trace function: note the library of each Python frame that starts.
 
-        Runs at every Python call while a graded call runs, so it does as little as it can: one
-        dictionary lookup per frame once the module has been met. ``dict.get`` is called as the
-        unbound method, so a globals mapping the submission made cannot run code here.
+        It runs at every Python call while a graded call runs, so it does as little as it can:
+        one dictionary lookup per frame once the module has been met, on names bound in the
+        closure (an attribute lookup per frame costs a few percent of a call). ``dict.get`` is
+        called as the unbound method, so a globals mapping the submission made cannot run code
+        here.
         """
-        name = self.dict_get(frame.f_globals, "__name__")
-        if type(name) is not str:
+        library_of, dict_get, runner = self.library_of, self.dict_get, self
+
+        def trace(frame, event, arg):
+            name = dict_get(frame.f_globals, "__name__")
+            if type(name) is str:
+                library = library_of.get(name)
+                if library is None:
+                    library = ""
+                    for prefix, reported in LIBRARIES:
+                        if name == prefix or name.startswith(prefix + "."):
+                            library = reported
+                            break
+                    library_of[name] = library
+                if library:
+                    runner.seen.add(library)
             return None
-        library = self.library_of.get(name)
-        if library is None:
-            library = ""
-            for prefix, reported in LIBRARIES:
-                if name == prefix or name.startswith(prefix + "."):
-                    library = reported
-                    break
-            self.library_of[name] = library
-        if library:
-            self.seen.add(library)
-        return None
+
+        return trace
 
     def track(self):
         """Start noting libraries for one call; returns the trace function it had before."""
@@ -170,7 +177,7 @@ class Runner:
 
     def untrack(self, previous, record):
         """Stop noting libraries; put what was seen (and whether the hook held) in ``record``."""
-        held = self.gettrace() == self.trace
+        held = self.gettrace() is self.trace
         self.settrace(previous)
         if self.seen:
             record["libraries"] = sorted(self.seen)

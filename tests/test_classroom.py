@@ -20,7 +20,7 @@ from autograder.classroom.journal import Journal
 from autograder.classroom.layout import load_layout
 from autograder.classroom.progress import Progress
 from autograder.student.report import (AssignmentResult, CaseResult, FunctionResult,
-                                       result_from_json, result_to_json)
+                                       result_from_json, result_to_json, without_passed_values)
 from examples import make_class
 
 ASSIGNMENTS = ("clipping", "slerp")
@@ -96,6 +96,25 @@ def test_wire_keeps_arrays_tuples_and_nan():
     assert case.error == float("inf") and back.functions[0].diagnosis == "lerp-not-slerp"
     assert back.score == 1.5 and back.seed == 7
     assert back.functions[0].picture == "interpolation"
+
+
+def test_a_sent_result_keeps_the_values_of_the_failed_cases_only():
+    result = _result()
+    passed = CaseResult("slerp/zero", "slerp", False, {"t": 0.0}, np.zeros(4), np.zeros(4),
+                        "pass", about="t = 0")
+    result.functions[0].cases.append(passed)
+    sent = without_passed_values(result)
+    failed, kept = sent.functions[0].cases
+    assert failed is result.functions[0].cases[0]
+    assert (kept.inputs, kept.expected, kept.returned) == ({}, None, None)
+    assert (kept.case_id, kept.visible, kept.status, kept.about) == ("slerp/zero", False, "pass",
+                                                                     "t = 0")
+    assert sent.score == result.score and sent.notes == result.notes
+    # The result it came from is left as it was (the pictures are drawn from it).
+    assert result.functions[0].cases[1].inputs == {"t": 0.0}
+    back = result_from_json(result_to_json(sent))
+    assert back.functions[0].cases[1].returned is None
+    assert np.isnan(back.functions[0].cases[0].returned[0])
 
 
 @pytest.mark.parametrize("cell, expected", [
@@ -212,6 +231,20 @@ def test_each_graded_submission_has_a_feedback_page_with_its_pictures(graded):
     root, outcome = graded
     page = outcome.pages[("dmitri", "slerp")]
     assert page.is_file() and list(page.parent.glob("*.png"))
+
+
+def test_the_journal_and_the_pages_keep_the_failed_cases_values(graded):
+    root, outcome = graded
+    with Journal(root / "reports" / "journal.sqlite", "check") as journal:
+        stored = result_from_json(journal.result_json("dmitri", "slerp"))
+    cases = [c for f in stored.functions for c in f.cases]
+    failed = [c for c in cases if not c.passed]
+    assert failed and all(c.inputs for c in failed)
+    assert all(c.returned is not None for c in failed if c.status == "fail")
+    assert all((c.inputs, c.expected, c.returned) == ({}, None, None) for c in cases if c.passed)
+    page = outcome.pages[("dmitri", "slerp")].read_text()
+    one = next(c for c in failed if c.status == "fail")
+    assert f"<code>{one.case_id}</code>" in page and "expected" in page
 
 
 def test_gradescope_results_match_the_grader(graded):

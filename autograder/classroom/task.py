@@ -123,7 +123,9 @@ class TaskOutcome:
     ----------
     student, assignment : str
     result_json : str or None
-        The :class:`~autograder.student.report.AssignmentResult` as JSON (:func:`~autograder.student.report.result_to_json`); ``None`` when
+        The :class:`~autograder.student.report.AssignmentResult` as JSON
+        (:func:`~autograder.student.report.result_to_json`), with the values of its failed
+        cases only (:func:`~autograder.student.report.without_passed_values`); ``None`` when
         grading itself failed (see ``failure``).
     figures : dict of str to bytes
         Function name -> PNG bytes of its comparison picture.
@@ -157,7 +159,7 @@ def run_task(task: GradeTask) -> TaskOutcome:
     """
     from ..grade import grade_file, unread_result
     from ..sandbox import start_fork_server
-    from ..student.report import result_to_json
+    from ..student.report import result_to_json, without_passed_values
 
     started = time.monotonic()
     figures: dict[str, bytes] = {}
@@ -195,7 +197,9 @@ def run_task(task: GradeTask) -> TaskOutcome:
                                 "It scores 0; ask your instructor."]
             else:
                 result.notes.append(f"The pictures were left out: drawing them needed {why}.")
-        return TaskOutcome(task.student, task.assignment, result_to_json(result), figures, None,
+        # The pictures are drawn: what is sent on keeps the values of the failed cases only.
+        return TaskOutcome(task.student, task.assignment,
+                           result_to_json(without_passed_values(result)), figures, None,
                            time.monotonic() - started, phases)
     except Exception:  # noqa: BLE001 - the batch goes on; the instructor reads the traceback
         return TaskOutcome(task.student, task.assignment, None, figures,

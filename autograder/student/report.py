@@ -159,6 +159,24 @@ def result_to_json(result: AssignmentResult) -> str:
                       allow_nan=False, separators=(",", ":"))
 
 
+def without_passed_values(result: AssignmentResult) -> AssignmentResult:
+    """A copy of ``result`` that keeps the values of its failed cases only.
+
+    What the feedback page, the class reports and the journal show of a passed case is its id,
+    its visibility and its verdict; its inputs, expected and returned values (most of a
+    result's size, as most cases pass) become ``{}``, ``None`` and ``None``. Grading a class
+    stores and sends results this way: half the bytes to encode, send and decode per hand-in.
+    """
+    from dataclasses import replace
+
+    functions = []
+    for function in result.functions:
+        cases = [replace(case, inputs={}, expected=None, returned=None) if case.passed else case
+                 for case in function.cases]
+        functions.append(replace(function, cases=cases))
+    return replace(result, functions=functions, notes=list(result.notes))
+
+
 def _fields(record) -> dict:
     return {f.name: getattr(record, f.name) for f in fields(record)}
 

@@ -8,7 +8,8 @@ dependencies:
   - pip
   - numpy>=2.4
   - scipy>=1.17
-  - matplotlib>=3.11
+  # Below 3.11 for the speed of its text rendering (see pyproject.toml).
+  - matplotlib>=3.10.8,<3.11
   - pyvista>=0.49
   - vtk>=9.7
   - nbgrader>=0.9.6

@@ -1152,8 +1152,9 @@ def _figure(function_result: FunctionResult, cases: list[CaseResult],
 
     failed = sum(not c.passed for c in cases)
     if visible_only:
-        title = (f"{function_result.function}: {failed} of {len(cases)} visible cases failed "
-                 "(points come from all cases, when graded)")
+        # No points: they come from all the cases, when graded (check()'s table says so). A
+        # longer title ran off both sides of a two-panel picture.
+        title = f"{function_result.function}: {failed} of {len(cases)} visible cases failed"
     else:
         title = (f"{function_result.function}: {failed} of {len(cases)} cases failed · "
                  f"{function_result.score:.3g}/{function_result.points:.3g} points")

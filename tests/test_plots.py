@@ -263,6 +263,17 @@ def test_an_undrawable_answer_is_described_in_the_picture(function, kind):
     assert "returned" in words
 
 
+@pytest.mark.parametrize("visible_only", [True, False])
+@pytest.mark.parametrize("function", ["clip_line", "outcode", "euler_to_matrix"])
+def test_the_title_fits_the_picture(function, visible_only):
+    # check()'s title once ran off both sides of a two-panel picture.
+    fig = figure_for(_function_result(function, "fail"), visible_only=visible_only)
+    renderer = fig.canvas.get_renderer()
+    title = fig._suptitle.get_window_extent(renderer)
+    width = fig.get_figwidth() * fig.dpi
+    assert 0 <= title.x0 and title.x1 <= width, (fig._suptitle.get_text(), title, width)
+
+
 def test_a_function_without_cases_has_no_picture():
     assert figure_for(_result("slerp", 1.0, 0.0)) is None
 

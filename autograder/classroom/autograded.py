@@ -188,8 +188,10 @@ def annotate(nb, result: AssignmentResult, notes: list[str]) -> None:
         grade_id = meta.get("grade_id")
         name = function_for_cell(grade_id, set(by_function)) if isinstance(grade_id, str) else None
         if name is not None:
-            cell.outputs = [nbformat.v4.new_output("stream", name="stdout",
-                                                   text=verdict_text(by_function[name]))]
+            # The stream output ``nbformat.v4.new_output`` makes, without its validation of
+            # each one (a few ms a notebook): the test cells' outputs are the kit's own text.
+            cell.outputs = [nbformat.from_dict({"output_type": "stream", "name": "stdout",
+                                                "text": verdict_text(by_function[name])})]
     if notes:
         # The notes quote the hand-in (exception messages, cell labels): each is escaped so that
         # nbgrader's feedback and the formgrader show it as text, never as HTML or a link.

@@ -11,6 +11,7 @@ value (built without pyplot, so no figure is left open), or ``None`` while gradi
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Mapping, Sequence
 
 import numpy as np
@@ -19,6 +20,15 @@ from ._env import grading
 
 __all__ = ["chord_picture", "clipped_polygon_picture", "clipped_segments_picture",
            "ndc_picture", "turn_rate_picture"]
+
+
+def _not_while_grading(draw):
+    """``draw``, which returns ``None`` instead of drawing while grading."""
+    @functools.wraps(draw)
+    def picture(*args, **kwargs):
+        return None if grading() else draw(*args, **kwargs)
+
+    return picture
 
 
 def _figure(figsize):
@@ -34,8 +44,17 @@ def _window_outline(ax, window, **style) -> None:
     ax.add_patch(Rectangle((xmin, ymin), xmax - xmin, ymax - ymin, **style))
 
 
+def _window_axes(window):
+    """A figure with one panel and the clip window drawn in it."""
+    figure = _figure((5, 4))
+    ax = figure.subplots()
+    _window_outline(ax, window, fill=False, lw=2)
+    return figure, ax
+
+
 # -- clipping ----------------------------------------------------------------------------------
 
+@_not_while_grading
 def clipped_segments_picture(window, segments, visible, title: str | None = None):
     """Segments in grey and the parts a line clipper kept, drawn thick.
 
@@ -52,11 +71,7 @@ def clipped_segments_picture(window, segments, visible, title: str | None = None
     -------
     matplotlib.figure.Figure or None
     """
-    if grading():
-        return None
-    figure = _figure((5, 4))
-    ax = figure.subplots()
-    _window_outline(ax, window, fill=False, lw=2)
+    figure, ax = _window_axes(window)
     for segment, part in zip(np.asarray(segments, dtype=float), visible):
         ax.plot(*np.transpose(segment), color="0.75", lw=1)
         if part is not None:
@@ -66,6 +81,7 @@ def clipped_segments_picture(window, segments, visible, title: str | None = None
     return figure
 
 
+@_not_while_grading
 def clipped_polygon_picture(window, polygon, clipped):
     """A polygon in grey and what a polygon clipper made of it, filled, with its vertices.
 
@@ -81,11 +97,7 @@ def clipped_polygon_picture(window, polygon, clipped):
     -------
     matplotlib.figure.Figure or None
     """
-    if grading():
-        return None
-    figure = _figure((5, 4))
-    ax = figure.subplots()
-    _window_outline(ax, window, fill=False, lw=2)
+    figure, ax = _window_axes(window)
     ax.fill(*np.transpose(np.asarray(polygon, dtype=float)), color="0.85", label="input")
     clipped = np.asarray(clipped, dtype=float)
     if len(clipped):
@@ -96,6 +108,7 @@ def clipped_polygon_picture(window, polygon, clipped):
     return figure
 
 
+@_not_while_grading
 def ndc_picture(clipped_ndc, divided_first, names: str = "ABC"):
     """A triangle in normalised device coordinates (x against z), clipped first and divided
     first, over the square ``[-1, 1]²`` of the view volume.
@@ -112,8 +125,6 @@ def ndc_picture(clipped_ndc, divided_first, names: str = "ABC"):
     -------
     matplotlib.figure.Figure or None
     """
-    if grading():
-        return None
     clipped_ndc = np.asarray(clipped_ndc, dtype=float)
     divided_first = np.asarray(divided_first, dtype=float)
     figure = _figure((5.5, 4.5))
@@ -137,6 +148,7 @@ def ndc_picture(clipped_ndc, divided_first, names: str = "ABC"):
 
 # -- interpolation -----------------------------------------------------------------------------
 
+@_not_while_grading
 def chord_picture(ts, lerp_points, nlerp_points, slerp_points, nlerp_turn, slerp_turn):
     """Lerp, nlerp and slerp at equal steps of t in the plane of the two keys, and the angle
     each has turned against t.
@@ -153,8 +165,6 @@ def chord_picture(ts, lerp_points, nlerp_points, slerp_points, nlerp_turn, slerp
     -------
     matplotlib.figure.Figure or None
     """
-    if grading():
-        return None
     ts = np.asarray(ts, dtype=float)
     figure = _figure((10, 4.2))
     ax, ax_angle = figure.subplots(1, 2)
@@ -189,6 +199,7 @@ def step_turns(path) -> np.ndarray:
     return 2 * np.arccos(np.clip(dots, 0.0, 1.0))
 
 
+@_not_while_grading
 def turn_rate_picture(paths: Mapping[str, Sequence], samples_per_segment: int):
     """The turn per step along paths of orientations through the same keys.
 
@@ -203,8 +214,6 @@ def turn_rate_picture(paths: Mapping[str, Sequence], samples_per_segment: int):
     -------
     matplotlib.figure.Figure or None
     """
-    if grading():
-        return None
     figure = _figure((7, 3.5))
     ax = figure.subplots()
     for label, path in paths.items():

@@ -4,6 +4,10 @@ notebooks import."""
 
 import ast
 import re
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
 
 import matplotlib
 import nbformat
@@ -21,6 +25,7 @@ from solutions.slerp import slerp  # noqa: E402
 from autograder import ASSIGNMENTS  # noqa: E402
 
 PNG = b"\x89PNG"
+REPO = Path(__file__).resolve().parents[1]
 WINDOW = (0.0, 0.0, 4.0, 3.0)
 
 
@@ -128,3 +133,38 @@ def test_the_grader_children_start_with_the_modules_the_notebook_imports(assignm
                              if cell.cell_type == "code"))
     assert imported, "the notebook imports the student package"
     assert imported <= set(PRELOAD), sorted(imported - set(PRELOAD))
+
+
+def test_a_graded_notebook_imports_no_module_of_the_kit_the_fork_server_has_not(tmp_path):
+    # Run as the grader's child runs a hand-in (ROTKIT_GRADING=1, the fork server's modules
+    # imported first): the entry points' lazy imports (check's, gimbal_picture's) count too.
+    script = tmp_path / "run.py"
+    script.write_text(textwrap.dedent("""
+        import os, sys
+        os.environ["ROTKIT_GRADING"] = "1"
+        import matplotlib
+        matplotlib.use("Agg")
+        from autograder.sandbox.zygote import PRELOAD
+        for name in PRELOAD:
+            __import__(name)
+        from autograder.notebook import load_program
+        from autograder.authoring.notebook_sync import notebook_path
+        for assignment in sys.argv[1:]:
+            before = set(sys.modules)
+            namespace = {"__name__": "submission"}
+            for cell in load_program(notebook_path(assignment)).cells:
+                if not cell.autograder_tests:
+                    try:
+                        exec(compile(cell.source, cell.label, "exec"), namespace)
+                    except Exception:
+                        pass
+            late = sorted(m for m in set(sys.modules) - before if m.startswith("autograder"))
+            print(assignment, *late, file=sys.stderr)
+    """))
+    run = subprocess.run([sys.executable, str(script), *ASSIGNMENTS], capture_output=True,
+                         text=True, timeout=300, cwd=REPO)
+    assert run.returncode == 0, run.stderr[-2000:]
+    lines = [line.split() for line in run.stderr.splitlines() if line.split()[:1] and
+             line.split()[0] in ASSIGNMENTS]
+    assert [line[0] for line in lines] == list(ASSIGNMENTS)
+    assert all(len(line) == 1 for line in lines), lines

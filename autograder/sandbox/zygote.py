@@ -83,10 +83,13 @@ KILL_SIGNAL = signal.SIGUSR1
 #: Modules that submissions commonly import, imported once here so that children start warm.
 #: ``numpy.random`` is imported lazily by NumPy, and each child reseeds it: preloading it saves
 #: that import in every child. SciPy's rotations and Shapely are what library-based submissions use.
-#: The student package's modules are those the assignment notebooks' own cells import (the
-#: comparisons alone take about 17 ms to import).
+#: The student package's modules are those the assignment notebooks' own cells import, and
+#: those its entry points import on first use, even while grading (``check`` returns at once,
+#: after importing ``checking``); the comparisons alone take about 17 ms to import.
 PRELOAD = ("math", "json", "numpy", "numpy.random", "matplotlib", "matplotlib.pyplot",
            "autograder.student", "autograder.student.widgets", "autograder.student.animate",
+           "autograder.student.checking", "autograder.student.hints",
+           "autograder.student.render", "autograder.student.validation",
            "autograder.student.compare", "autograder.student.double_cover",
            "autograder.student.lerp_speed", "autograder.student.notebook_pictures",
            "autograder.student.rig", "autograder.student.view_volume",

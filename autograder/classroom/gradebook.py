@@ -66,7 +66,8 @@ def open_gradebook(db_url: str, course_id: str):
 
 def _submission_rows(gb, assignment: str, student: str):
     """The student's submission of ``assignment``, made (uncommitted) as ``add_submission``
-    makes it when missing: a grade per grade cell, a comment per solution cell."""
+    makes it when missing: a grade per grade cell, a comment per solution cell; and whether it
+    was made now."""
     from nbgrader.api import (Comment, Grade, MissingEntry, Student, SubmittedAssignment,
                               SubmittedNotebook)
 
@@ -76,7 +77,7 @@ def _submission_rows(gb, assignment: str, student: str):
         student_row = Student(id=student)
         gb.db.add(student_row)
     try:
-        return gb.find_submission(assignment, student)
+        return gb.find_submission(assignment, student), False
     except MissingEntry:
         pass
     with gb.db.no_autoflush:
@@ -93,7 +94,7 @@ def _submission_rows(gb, assignment: str, student: str):
                 Grade(cell=cell, notebook=submitted)
         gb.db.add(submission)
     gb.db.flush()
-    return submission
+    return submission, True
 
 
 def course_config(root):
@@ -224,16 +225,27 @@ def stage_result(
     """
     # Reading a row must not flush the half-written ones: one flush, at the end.
     with gb.db.no_autoflush:
-        scores = _fill(gb, student, assignment, result, timestamp, unchanged_cells)
-    if penalties is not None:
+        scores, submission, made_now = _fill(gb, student, assignment, result, timestamp,
+                                             unchanged_cells)
+    # A submission made now starts without penalties; on time, it keeps none (the plugin is
+    # only asked about late ones), so the queries for its lateness and scores are not needed.
+    if penalties is not None and not (made_now and _on_time(submission, timestamp)):
         _assign_late_penalties(gb, student, assignment, penalties)
     gb.db.flush()
     return Written(student, assignment, scores)
 
 
-def _fill(gb, student, assignment, result, timestamp, unchanged_cells) -> dict:
-    """Set the submission's rows (made if missing); returns grade cell -> auto score."""
-    submission = _submission_rows(gb, assignment, student)
+def _on_time(submission, timestamp: datetime | None) -> bool:
+    """Whether a submission without an extension handed in at ``timestamp`` is on time: no
+    timestamp, no due date, or not after it (nbgrader's ``total_seconds_late`` is then 0)."""
+    duedate = submission.assignment.duedate
+    return timestamp is None or duedate is None or timestamp <= duedate
+
+
+def _fill(gb, student, assignment, result, timestamp, unchanged_cells):
+    """Set the submission's rows (made if missing); returns grade cell -> auto score, the
+    submission, and whether it was made now."""
+    submission, made_now = _submission_rows(gb, assignment, student)
     submission.timestamp = timestamp
     scores = {}
     by_function = {f.function: f for f in result.functions} if result is not None else {}
@@ -253,7 +265,7 @@ def _fill(gb, student, assignment, result, timestamp, unchanged_cells) -> dict:
         for comment in notebook.comments:
             left_blank = result is None or comment.name in unchanged_cells
             comment.auto_comment = NO_RESPONSE if graded_here and left_blank else None
-    return scores
+    return scores, submission, made_now
 
 
 def _scaled(function_result, grade) -> float:

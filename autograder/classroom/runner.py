@@ -142,16 +142,6 @@ class LocalPool:
                 self._executor = self._start()
 
 
-def run_local(tasks: Iterable[GradeTask], workers: int) -> Iterator[TaskOutcome]:
-    """Run ``tasks`` on ``workers`` local processes; yields each outcome as it finishes.
-
-    With one worker the tasks run in this process, one after another (each student's code still
-    runs confined in its own child).
-    """
-    with LocalPool(workers) as pool:
-        yield from pool.run(tasks)
-
-
 def run_dask(tasks: Iterable[GradeTask], address: str) -> Iterator[TaskOutcome]:
     """Run ``tasks`` on the Dask cluster whose scheduler is at ``address``.
 

@@ -428,3 +428,51 @@ def test_check_without_its_picture_shows_the_same_table():
     without = checking._html(result, answers, cases, with_picture=False)
     assert 'class="rotkit-picture"' in with_picture and "rotkit-picture" not in without
     assert without == re.sub(r'<img class="rotkit-picture"[^>]*>', "", with_picture)
+
+
+def _agg_pixels(fig, canvas_class) -> bytes:
+    from matplotlib import rc_context
+
+    from autograder.student import plots
+
+    canvas_class(fig)
+    with rc_context(plots._PNG_RC):
+        fig.canvas.draw()
+    return bytes(fig.canvas.buffer_rgba())
+
+
+@pytest.mark.parametrize("function", list(EXAMPLES))
+def test_kept_text_bitmaps_draw_what_agg_draws(function):
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from autograder.student import plots
+
+    result = _function_result(function, "fail")
+    plain = _agg_pixels(figure_for(result), FigureCanvasAgg)
+    first = _agg_pixels(figure_for(result), plots._ReusedRendererCanvas)
+    again = _agg_pixels(figure_for(result), plots._ReusedRendererCanvas)   # from kept bitmaps
+    assert first == plain and again == plain
+
+
+def test_kept_text_bitmaps_tell_apart_size_weight_angle_and_antialiasing():
+    """One text in many fonts, sizes, angles and colours, drawn twice on kept bitmaps: each is
+    the pixels Agg draws, so nothing that shapes a bitmap is missing from what keeps it."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    from autograder.student import plots
+
+    def figure():
+        fig = Figure(figsize=(4, 3), dpi=plots.DPI)
+        for row, (size, weight, style) in enumerate([(7, "normal", "normal"), (7, "bold", "normal"),
+                                                     (9, "normal", "italic"), (6.5, "normal", "normal")]):
+            for column, angle in enumerate((0, 30, 90, 200)):
+                fig.text(0.05 + 0.24 * column, 0.1 + 0.22 * row, "g0.5 Wy", fontsize=size,
+                         fontweight=weight, fontstyle=style, rotation=angle,
+                         color=("#1f6fb4", "#e8711a")[(row + column) % 2],
+                         antialiased=(row + column) % 3 != 0)
+        return fig
+
+    plain = _agg_pixels(figure(), FigureCanvasAgg)
+    assert _agg_pixels(figure(), plots._ReusedRendererCanvas) == plain
+    assert _agg_pixels(figure(), plots._ReusedRendererCanvas) == plain

@@ -1198,6 +1198,54 @@ def _key(fig: Figure, filled: bool = False) -> None:
         x += 1.1 * inch
 
 
+class _TextImageRenderer(RendererAgg):
+    """An Agg renderer that keeps the bitmap of every text it has drawn, and draws it again
+    from there.
+
+    Agg draws a text by asking FreeType for each glyph's outline and rasterising it, every time:
+    in these text-heavy pictures that is a third of the drawing, and the same tick labels, legend
+    entries and titles come back in picture after picture. A text's bitmap depends only on its
+    characters, its font (the FreeType face, which matplotlib makes once per font files,
+    hinting factor and kerning factor), its size, the dpi, the hinting flag and anti-aliasing;
+    all of these are the key, so a kept bitmap is the one Agg would draw, pixel for pixel. Its
+    angle is applied when the bitmap is placed, as Agg does. The kept bitmaps are shared by the
+    renderers of one thread (FreeType faces are per thread) and bounded in number.
+    """
+
+    #: At most this many texts are kept (a few kilobytes each at most); then the store restarts.
+    MAX_TEXTS = 4096
+    _kept = threading.local()
+
+    def draw_text(self, gc, x, y, s, prop, angle, ismath=False, mtext=None):
+        if ismath:
+            return super().draw_text(gc, x, y, s, prop, angle, ismath, mtext)
+        from math import cos, radians, sin
+
+        from matplotlib.backends.backend_agg import get_hinting_flag
+
+        images = getattr(self._kept, "images", None)
+        if images is None:
+            images = self._kept.images = {}
+        font = self._prepare_font(prop)           # the face, cleared and set to the text's size
+        flags = get_hinting_flag()
+        antialiased = gc.get_antialiased()
+        key = (s, font, prop.get_size_in_points(), self.dpi, flags, antialiased)
+        kept = images.get(key)
+        if kept is None:
+            font.set_text(s, 0, flags=flags)
+            font.draw_glyphs_to_bitmap(antialiased=antialiased)
+            xo, yo = font.get_bitmap_offset()
+            if len(images) >= self.MAX_TEXTS:
+                images.clear()
+            kept = images[key] = (np.array(font.get_image()), font.get_descent() / 64.0,
+                                  xo / 64.0, yo / 64.0)
+        image, descent, xo, yo = kept
+        # As RendererAgg.draw_text: the descent turns with the text.
+        x = round(x + xo + descent * sin(radians(angle)))
+        y = round(y + yo + descent * cos(radians(angle)))
+        self._renderer.draw_text_image(image, x, y + 1, angle, gc)
+
+
 class _ReusedRendererCanvas(FigureCanvasAgg):
     """An Agg canvas that draws on one renderer per picture size and thread, kept between figures.
 
@@ -1219,7 +1267,7 @@ class _ReusedRendererCanvas(FigureCanvasAgg):
         if renderer is None:
             if len(kept) >= 8:            # a few sizes are drawn (1 to 3 panels); stay small
                 kept.clear()
-            renderer = kept[key] = RendererAgg(w, h, self.figure.dpi)
+            renderer = kept[key] = _TextImageRenderer(w, h, self.figure.dpi)
         self.renderer, self._lastKey = renderer, key
         return renderer
 

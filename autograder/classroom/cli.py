@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import TextIO
 
 from .. import ASSIGNMENTS
+from ..heap import frozen_while
 from ..imports import without_iri_grammars
 from . import autograded
 from .discover import (Submission, course_order, discover, gradebook_assignments,
@@ -236,9 +237,10 @@ def _grade_class(course_dir, assignments, students, pool, scheduler, seed, feedb
         else:
             results = pool.run(tasks)
         try:
-            for result in results:
-                progress.step(writer.finish(result))
-            writer.commit()
+            with frozen_while():    # the imports, course and gradebook read so far: see heap
+                for result in results:
+                    progress.step(writer.finish(result))
+                writer.commit()
         finally:
             progress.close()
     outcome.rows.sort(key=lambda r: (r.submission.student, course_order(r.submission.assignment)))

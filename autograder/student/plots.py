@@ -1029,6 +1029,12 @@ def _blank_figure(size: tuple[float, float], boxes: list[list[float]]) -> Figure
             ax = fig.add_axes(box)
             ax.set_aspect("equal", adjustable="box")
             ax.set_axis_off()
+            # An axis that is off draws no ticks, yet making the panel made two per axis (to
+            # clip them): dropped, they are three fifths less to unpickle. They are made again
+            # only if something asks for them, and then as matplotlib makes them.
+            for axis in (ax.xaxis, ax.yaxis):
+                vars(axis).pop("majorTicks", None)
+                vars(axis).pop("minorTicks", None)
             fig._blank_panels[tuple(box)] = ax
         if len(_BLANK_FIGURES) >= 32:             # a few layouts are drawn; stay small
             _BLANK_FIGURES.clear()

@@ -4,6 +4,7 @@ And do the hints escalate? Both run in the student's kernel; these tests call th
 output) and once through a real Jupyter kernel (HTML output).
 """
 
+import re
 import textwrap
 
 import numpy as np
@@ -298,6 +299,37 @@ def test_in_a_jupyter_kernel_check_shows_html_with_the_picture(tmp_path):
     assert len(pages) == 1
     assert 'data-diagnosis="endpoints-swapped"' in pages[0]
     assert "data:image/png;base64," in pages[0]
+
+
+
+@pytest.mark.slow
+def test_in_a_jupyter_kernel_check_shows_its_table_once_and_its_summary_later(tmp_path):
+    """``check(f)`` as a cell's last line shows the table and not the summary line again; the
+    summary, asked for in a later cell, shows; a wrong answer is shown failing both ways."""
+    nbformat = pytest.importorskip("nbformat")
+    from nbclient import NotebookClient
+
+    cells = ["""
+        from autograder.student import check
+        def clip_line(p0, p1, window):
+            from solutions.clipping import clip_line as reference
+            piece = reference(p0, p1, window)
+            return None if piece is None else (piece[1], piece[0])
+        """, "check(clip_line, picture=False)", "summary = check(clip_line, picture=False)",
+             "summary"]
+    notebook = nbformat.v4.new_notebook(
+        cells=[nbformat.v4.new_code_cell(textwrap.dedent(c)) for c in cells])
+    NotebookClient(notebook, timeout=120, kernel_name="python3").execute()
+    shown = [[(o["output_type"], "text/html" in o.get("data", {}),
+               o.get("data", {}).get("text/plain", "")) for o in cell.outputs]
+             for cell in notebook.cells[1:]]
+    table, assigned, later = shown
+    assert [kind for kind, html, _ in table] == ["display_data"] and table[0][1]
+    assert [kind for kind, html, _ in assigned] == ["display_data"] and assigned[0][1]
+    assert len(later) == 1 and not later[0][1]
+    assert "visible cases passed" in later[0][2] and "endpoints-swapped" in later[0][2]
+    passed, total = map(int, re.search(r"(\d+)/(\d+) visible", later[0][2]).groups())
+    assert passed < total
 
 
 # --- hints ---------------------------------------------------------------------------------------

@@ -55,6 +55,8 @@ class CheckSummary:
     explanation: str | None = None
     result: Any = field(default=None, repr=False)
     note: str = ""
+    #: The notebook cell (its execution count) whose output already shows this check in full.
+    shown_in: int | None = field(default=None, repr=False, compare=False)
 
     @property
     def all_passed(self) -> bool:
@@ -68,6 +70,19 @@ class CheckSummary:
             ids = self.result.diagnoses if self.result is not None else ()
             text += f"; looks like {' and '.join(ids or (self.diagnosis,))}"
         return text + " (visible cases only; hidden cases are graded later)"
+
+    def _ipython_display_(self) -> None:
+        """In a notebook, the one-line summary; nothing more in the cell whose output already
+        holds the whole check (``check(f)`` as a cell's last line), where it would repeat the
+        table's first line and last line."""
+        from IPython import get_ipython
+        from IPython.display import display
+
+        shell = get_ipython()
+        if self.shown_in is not None and shell is not None \
+                and shell.execution_count == self.shown_in:
+            return
+        display({"text/plain": repr(self)}, raw=True)
 
 
 def run_visible(func: Callable, name: str, time_limit: float = DEFAULT_TIME_LIMIT):
@@ -339,7 +354,9 @@ def check(func: Callable, name: str | None = None, *, time_limit: float = DEFAUL
     -------
     CheckSummary or None
         Passed and total visible cases and the diagnosis, with the full record in ``result``;
-        ``None`` while grading (``ROTKIT_GRADING=1``), when nothing is run or shown.
+        ``None`` while grading (``ROTKIT_GRADING=1``), when nothing is run or shown. In a
+        notebook, ``check(f)`` as a cell's last line shows the table alone: the summary is not
+        repeated under it (shown in a later cell, it is its one line).
 
     Examples
     --------
@@ -370,14 +387,17 @@ def check(func: Callable, name: str | None = None, *, time_limit: float = DEFAUL
         return summary
     result, answers = run_visible(func, name, time_limit=time_limit)
     cases_by_id = {case.case_id: case for case in find(name).cases}
+    passed = sum(case.passed for case in result.cases)
+    summary = CheckSummary(name, passed, len(result.cases), result.diagnosis, result.explanation,
+                           result)
     if show:
         if in_notebook():
+            from IPython import get_ipython
             from IPython.display import HTML, display
 
             display(HTML(_encodable(_html(result, answers, cases_by_id, picture))))
+            summary.shown_in = get_ipython().execution_count
         else:
             print(_encodable(_text(result, answers, cases_by_id)))
-    passed = sum(case.passed for case in result.cases)
-    return CheckSummary(name, passed, len(result.cases), result.diagnosis, result.explanation,
-                        result)
+    return summary
 

@@ -65,8 +65,11 @@ def add_arguments(parser) -> None:
                         help="the kit's local worker processes (default: the cores available)")
     parser.add_argument("--keep", type=Path, default=None,
                         help="build the courses here and keep them (default: a temporary folder)")
-    parser.add_argument("--checks", type=int, default=7,
-                        help="repetitions of check() and nbgrader validate for the medians")
+    parser.add_argument("--checks", type=int, default=25,
+                        help="repetitions of check() for its medians (default 25: one check "
+                             "takes tens of milliseconds, and the machine's hiccups are of "
+                             "that size); nbgrader validate is run a fifth as often, at most 3 "
+                             "times")
     parser.add_argument("--only", type=_parts, default=PARTS, metavar="PARTS",
                         help="what to measure, comma-separated: class (nbgrader autograde "
                              "against grade-class, the long part), memory (one worker's "
@@ -363,7 +366,7 @@ def run_check(args, work: Path, summary: dict, lines: list[str]) -> None:
         make_class.Handin("check", "clipping", "correct", None), release))
     validate = statistics.median(
         _timed([sys.executable, "-m", "nbgrader", "validate", str(notebook)], work, env)
-        for _ in range(max(1, args.checks // 2)))
+        for _ in range(max(1, min(3, args.checks // 5))))
     with_picture, without_picture = check_latency(notebook, "clip_line", args.checks, env)
     lines.append(f"student-side check() median {with_picture * 1000:.0f} ms with its picture, "
                  f"{without_picture * 1000:.0f} ms without (picture=False); "

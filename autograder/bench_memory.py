@@ -76,11 +76,10 @@ def submission_tasks(course: Path, figures: bool) -> list:
 
 def _grade_many(tasks: list, submissions: int, sender) -> None:
     """In the measured process: warm up, grade ``submissions`` tasks, send the sizes back."""
-    from .classroom.runner import _die_with_parent
-    from .classroom.task import run_task, warm_up
+    from .classroom.runner import _worker_start
+    from .classroom.task import run_task
 
-    _die_with_parent()
-    warm_up()
+    _worker_start(os.getppid())        # as a pool worker starts
     sizes, failures = [], 0
     for index in range(submissions):
         outcome = run_task(tasks[index % len(tasks)])

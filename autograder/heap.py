@@ -1,9 +1,9 @@
 """The cyclic garbage collector, kept off what a process holds for good.
 
 Grading allocates many short-lived containers (decoded results, gradebook rows, and above all
-figures, each a web of reference cycles), and every third or so collection of the oldest
-generation walks the whole heap: the imported grader, nbgrader, SQLAlchemy, NumPy, matplotlib.
-In a worker that is a quarter of a picture's time. :func:`gc.freeze` moves what exists into a
+figures, each a web of reference cycles), and each collection of the oldest generation walks
+the whole heap: the imported grader, nbgrader, SQLAlchemy, NumPy, matplotlib. In a worker
+that was a quarter of a picture's time. :func:`gc.freeze` moves what exists into a
 permanent generation the collector skips, so a collection costs what the last task made.
 """
 

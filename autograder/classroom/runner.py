@@ -14,6 +14,7 @@ from collections.abc import Iterable, Iterator
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 
+from ..heap import freeze_for_good
 from .task import GradeTask, TaskOutcome, outcome_from_plain, run_task, run_task_plain, warm_up
 
 #: Tasks kept queued per worker, so a worker never waits for the parent to hand it the next one.
@@ -51,11 +52,15 @@ def _die_with_parent() -> None:
 
 
 def _worker_start(parent: int) -> None:
-    """A pool worker's initializer: die with the coordinator, then warm up."""
+    """A pool worker's initializer: die with the coordinator, warm up, and keep what the warm-up
+    imported out of later garbage collections (it stays to the worker's end; see
+    :mod:`autograder.heap`). A process of someone else's, a Dask worker or the caller of a
+    one-worker run, is not frozen."""
     _die_with_parent()
     if os.getppid() != parent:   # the coordinator died before prctl took effect
         os._exit(1)
     warm_up()
+    freeze_for_good()
 
 
 def _started() -> int:

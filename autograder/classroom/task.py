@@ -218,7 +218,6 @@ def outcome_from_plain(data: dict) -> TaskOutcome:
 def warm_up() -> None:
     """Import the grader and its pictures, and start the fork server, once per worker process,
     before the first task."""
-    from ..heap import freeze_for_good
     from ..imports import without_iri_grammars
 
     without_iri_grammars()
@@ -230,4 +229,3 @@ def warm_up() -> None:
     from ..student import plots  # noqa: F401
 
     start_fork_server()
-    freeze_for_good()       # the imports above stay to the worker's end; see autograder.heap

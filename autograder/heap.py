@@ -5,15 +5,16 @@ figures, each a web of reference cycles), and each collection of the oldest gene
 the whole heap: the imported grader, nbgrader, SQLAlchemy, NumPy, matplotlib. In a worker
 that was a quarter of a picture's time. :func:`gc.freeze` moves what exists into a
 permanent generation the collector skips, so a collection costs what the last task made.
+
+Only the kit's own worker processes are frozen: in the coordinator freezing made no
+measurable difference, and someone else's process is left as it is.
 """
 
 from __future__ import annotations
 
-import contextlib
 import gc
-from collections.abc import Iterator
 
-__all__ = ["freeze_for_good", "frozen_while"]
+__all__ = ["freeze_for_good"]
 
 
 def freeze_for_good() -> None:
@@ -22,21 +23,3 @@ def freeze_for_good() -> None:
     gc.collect()
     gc.freeze()
 
-
-@contextlib.contextmanager
-def frozen_while() -> Iterator[None]:
-    """Keep what exists on entry out of collections until exit (the grading loop of a process
-    that goes on afterwards, such as a caller of :func:`~autograder.classroom.cli.grade_class`).
-
-    On exit the frozen objects go back to the oldest generation, so what died meanwhile is
-    collected as usual. A process that froze objects itself (a fork server) is left as it is:
-    unfreezing would undo its freeze too.
-    """
-    if gc.get_freeze_count():
-        yield
-        return
-    gc.freeze()
-    try:
-        yield
-    finally:
-        gc.unfreeze()

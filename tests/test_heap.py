@@ -12,48 +12,6 @@ def _run(code: str) -> str:
                           capture_output=True, text=True, timeout=120).stdout.split()
 
 
-def test_the_grading_loop_freezes_what_exists_and_gives_it_back():
-    out = _run("""
-        import gc
-        from autograder.heap import frozen_while
-        before = gc.get_freeze_count()
-        with frozen_while():
-            inside = gc.get_freeze_count()
-        print(before, inside > 1000, gc.get_freeze_count())
-        """)
-    assert out == ["0", "True", "0"]
-
-
-def test_garbage_made_before_the_loop_is_collected_after_it():
-    out = _run("""
-        import gc, weakref
-        from autograder.heap import frozen_while
-        class Node: pass
-        a = Node(); a.me = a              # a cycle, alive as the loop starts
-        dead = weakref.ref(a)
-        with frozen_while():
-            del a
-            gc.collect()
-            during = dead() is not None   # frozen: not collected yet
-        gc.collect()
-        print(during, dead() is None)
-        """)
-    assert out == ["True", "True"]
-
-
-def test_a_process_that_froze_its_own_heap_keeps_it_frozen():
-    out = _run("""
-        import gc
-        from autograder.heap import frozen_while
-        gc.freeze()
-        count = gc.get_freeze_count()
-        with frozen_while():
-            pass
-        print(gc.get_freeze_count() == count)
-        """)
-    assert out == ["True"]
-
-
 def test_a_pool_worker_keeps_its_imports_frozen_after_its_warm_up():
     out = _run("""
         import gc, os

@@ -20,7 +20,6 @@ from pathlib import Path
 from typing import TextIO
 
 from .. import ASSIGNMENTS
-from ..heap import frozen_while
 from ..imports import without_iri_grammars
 from . import autograded
 from .discover import (Submission, course_order, discover, gradebook_assignments,
@@ -237,10 +236,9 @@ def _grade_class(course_dir, assignments, students, pool, scheduler, seed, feedb
         else:
             results = pool.run(tasks)
         try:
-            with frozen_while():    # the imports, course and gradebook read so far: see heap
-                for result in results:
-                    progress.step(writer.finish(result))
-                writer.commit()
+            for result in results:
+                progress.step(writer.finish(result))
+            writer.commit()
         finally:
             progress.close()
     outcome.rows.sort(key=lambda r: (r.submission.student, course_order(r.submission.assignment)))

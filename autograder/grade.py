@@ -63,6 +63,15 @@ class Prepared:
     def cases(self) -> list[Case]:
         return [c for name in self.questions for c in self.by_question[name]]
 
+    @functools.cached_property
+    def calls(self) -> tuple:
+        """The sandbox's call of each case, in :attr:`cases` order: made once and kept with the
+        cached preparation, so that each call is encoded once for the whole class."""
+        from .sandbox import Call
+
+        return tuple(Call(c.case_id, c.function, c.args, c.kwargs, variable=c.variable)
+                     for c in self.cases)
+
     def judge(self, name: str, outcomes: dict) -> FunctionResult:
         """The one judge's verdict on question ``name``, from the outcomes by case id."""
         cases = self.by_question[name]
@@ -162,14 +171,13 @@ def grade_program(program, assignment: str, *, seed: int | None = None, limits=N
     AssignmentResult
     """
     from .libraries import apply_policy, check_policy, libraries_by_function
-    from .sandbox import Call, Limits, run_program
+    from .sandbox import Limits, run_program
 
     check_policy(libraries)
     prepared = prepare(assignment, seed)
     if only is not None and only not in prepared.questions:
         raise KeyError(f"{assignment} has no function {only!r}")
-    calls = [Call(c.case_id, c.function, c.args, c.kwargs, variable=c.variable)
-             for c in prepared.cases if only is None or c.function == only]
+    calls = [call for call in prepared.calls if only is None or call.function == only]
     # nbgrader's test cells hold the instructor's tests for stock nbgrader (in the source
     # notebook they import the grader itself); the kit grades the functions on its own.
     student_code = replace(program, cells=[c for c in program.cells if not c.autograder_tests])

@@ -44,3 +44,13 @@ def test_correct_implementation_gets_full_credit(assignment, name, function):
                          ids=[f"{a}-{n}-{f}" for a, n, f in PAIRS])
 def test_correct_implementation_gets_no_diagnosis(assignment, name, function):
     assert graded(assignment, name)[function].diagnosis is None
+
+
+def test_the_calls_of_an_assignment_are_made_once_per_seed():
+    """Each case's call is made (and encoded) once for a class, not once per hand-in."""
+    from autograder.grade import prepare
+
+    prepared = prepare("clipping", 7)
+    assert prepared.calls is prepare("clipping", 7).calls
+    assert [call.case_id for call in prepared.calls] == [case.case_id for case in prepared.cases]
+    assert prepare("clipping", 8).calls is not prepared.calls

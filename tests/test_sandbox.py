@@ -78,6 +78,21 @@ def test_arguments_arrive_with_their_types():
     assert run.outcomes["k"].value == ["ndarray", "tuple", "float", "NoneType", "w"]
 
 
+def test_a_call_sent_again_arrives_the_same_and_is_encoded_once():
+    """The grader keeps its calls and sends each to every submission: the kept encoding carries
+    NaN, infinities, tuples and arrays as the first sending did."""
+    call = Call("k/1", "echo", (np.array([1.0, np.nan]), (1, float("-inf"))), {"w": [2, None]})
+    source = "def echo(*a, **k):\n    return [a, k]\n"
+    first = _run(source, calls=[call]).outcomes["k/1"].value
+    encoded = call.job_json
+    second = _run(source, calls=[call]).outcomes["k/1"].value
+    assert call.job_json is encoded
+    for value in (first, second):
+        (array, pair), kwargs = value
+        assert np.array_equal(array, [1.0, np.nan], equal_nan=True)
+        assert pair == (1, float("-inf")) and kwargs == {"w": [2, None]}
+
+
 def test_a_failing_cell_is_reported_and_the_rest_still_runs():
     run = _run("x = undefined_name", "def f():\n    return 1\n", calls=[Call("f", "f")])
     assert [c.ok for c in run.cells] == [False, True]

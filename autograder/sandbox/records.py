@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -38,6 +39,24 @@ class Call:
     args: tuple = ()
     kwargs: dict = field(default_factory=dict)
     variable: bool = False
+
+    @functools.cached_property
+    def job_json(self) -> str:
+        """This call as the child's job file lists it: JSON text, the arguments in the wire's
+        tagged form.
+
+        Made once per ``Call`` object. The grader sends the same calls (an assignment's cases
+        for one seed) to every submission, so it keeps them and encodes each once, not once
+        per hand-in. A call's arguments are not changed after it is made.
+        """
+        import json
+
+        from ..student import wire
+
+        return json.dumps({"case_id": self.case_id, "function": self.function,
+                           "args": wire.encode(tuple(self.args)),
+                           "kwargs": wire.encode(dict(self.kwargs)),
+                           "variable": bool(self.variable)}, allow_nan=False)
 
 
 @dataclass

@@ -347,10 +347,6 @@ class _State:
             "version": 1,
             "cells": [{"index": c.index, "label": c.label, "source": c.source}
                       for c in launch.cells],
-            "calls": [{"case_id": call.case_id, "function": call.function,
-                       "args": wire.encode(tuple(call.args)),
-                       "kwargs": wire.encode(dict(call.kwargs)),
-                       "variable": bool(call.variable)} for call in launch.calls],
             "cell_seconds": self.limits.cell_seconds,
             "call_seconds": self.limits.call_seconds,
             "value_bytes": self.limits.value_bytes,
@@ -362,7 +358,10 @@ class _State:
             "drop_to": spec.drop_to,
             "cwd": spec.child_cwd,
         }
-        path.write_text(json.dumps(job, allow_nan=False), encoding="utf-8")
+        # The calls go in as each one's JSON text, made once per call (Call.job_json).
+        text = json.dumps(job, allow_nan=False)
+        text = f'{text[:-1]}, "calls": [{", ".join(call.job_json for call in launch.calls)}]}}'
+        path.write_text(text, encoding="utf-8")
         os.chmod(path, 0o644)
 
     def _watch(self, backend: Backend, spec, launch: _Launch, results_fd: int,

@@ -476,3 +476,27 @@ def test_kept_text_bitmaps_tell_apart_size_weight_angle_and_antialiasing():
     plain = _agg_pixels(figure(), FigureCanvasAgg)
     assert _agg_pixels(figure(), plots._ReusedRendererCanvas) == plain
     assert _agg_pixels(figure(), plots._ReusedRendererCanvas) == plain
+
+
+def test_a_long_returned_text_is_drawn_but_not_kept():
+    """A submission's text can be as long as the wire allows: drawn like any other, it does not
+    stay in the store of kept bitmaps, which stays within its bytes."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    from autograder.student import plots
+
+    def figure():
+        fig = Figure(figsize=(3, 2), dpi=plots.DPI)
+        fig.text(0.0, 0.5, "W" * 20_000, fontsize=40)
+        fig.text(0.1, 0.2, "kept", fontsize=7)
+        return fig
+
+    plain = _agg_pixels(figure(), FigureCanvasAgg)
+    assert _agg_pixels(figure(), plots._ReusedRendererCanvas) == plain
+    kept = plots._TextImageRenderer._kept
+    assert all(image.nbytes <= plots._TextImageRenderer.MAX_BYTES // 64
+               for image, *_ in kept.images.values())
+    assert any(key[0] == "kept" for key in kept.images)
+    assert not any(key[0].startswith("WWW") for key in kept.images)
+    assert kept.bytes == sum(image.nbytes for image, *_ in kept.images.values())

@@ -1215,11 +1215,14 @@ class _TextImageRenderer(RendererAgg):
     hinting factor and kerning factor), its size, the dpi, the hinting flag and anti-aliasing;
     all of these are the key, so a kept bitmap is the one Agg would draw, pixel for pixel. Its
     angle is applied when the bitmap is placed, as Agg does. The kept bitmaps are shared by the
-    renderers of one thread (FreeType faces are per thread) and bounded in number.
+    renderers of one thread (FreeType faces are per thread) and bounded in number and bytes:
+    a text a submission returned can be long, and is drawn as well, just not kept.
     """
 
-    #: At most this many texts are kept (a few kilobytes each at most); then the store restarts.
+    #: At most this many texts are kept, of at most this many bytes in all; then the store
+    #: restarts. A tick label's bitmap is about a hundred bytes, a title's a few thousand.
     MAX_TEXTS = 4096
+    MAX_BYTES = 8 << 20
     _kept = threading.local()
 
     def draw_text(self, gc, x, y, s, prop, angle, ismath=False, mtext=None):
@@ -1232,6 +1235,7 @@ class _TextImageRenderer(RendererAgg):
         images = getattr(self._kept, "images", None)
         if images is None:
             images = self._kept.images = {}
+            self._kept.bytes = 0
         font = self._prepare_font(prop)           # the face, cleared and set to the text's size
         flags = get_hinting_flag()
         antialiased = gc.get_antialiased()
@@ -1241,10 +1245,14 @@ class _TextImageRenderer(RendererAgg):
             font.set_text(s, 0, flags=flags)
             font.draw_glyphs_to_bitmap(antialiased=antialiased)
             xo, yo = font.get_bitmap_offset()
-            if len(images) >= self.MAX_TEXTS:
-                images.clear()
-            kept = images[key] = (np.array(font.get_image()), font.get_descent() / 64.0,
-                                  xo / 64.0, yo / 64.0)
+            kept = (np.array(font.get_image()), font.get_descent() / 64.0, xo / 64.0, yo / 64.0)
+            size = kept[0].nbytes
+            if size <= self.MAX_BYTES // 64:
+                if len(images) >= self.MAX_TEXTS or self._kept.bytes + size > self.MAX_BYTES:
+                    images.clear()
+                    self._kept.bytes = 0
+                images[key] = kept
+                self._kept.bytes += size
         image, descent, xo, yo = kept
         # As RendererAgg.draw_text: the descent turns with the text.
         x = round(x + xo + descent * sin(radians(angle)))

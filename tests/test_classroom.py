@@ -117,6 +117,59 @@ def test_a_sent_result_keeps_the_values_of_the_failed_cases_only():
     assert np.isnan(back.functions[0].cases[0].returned[0])
 
 
+def _first_layout(result) -> str:
+    """``result`` as the first layout wrote it: every record a tagged dict of pairs."""
+    import dataclasses
+    import json
+
+    from autograder.student import wire
+
+    def plain(record):
+        return {f.name: getattr(record, f.name) for f in dataclasses.fields(record)}
+
+    data = plain(result)
+    data["functions"] = [dict(plain(f), cases=[plain(c) for c in f.cases])
+                         for f in result.functions]
+    return json.dumps(wire.encode(data), allow_nan=False)
+
+
+def test_a_result_stored_in_the_first_layout_still_reads():
+    result = _result()
+    old, new = result_from_json(_first_layout(result)), result_from_json(result_to_json(result))
+    for back in (old, new):
+        case = back.functions[0].cases[0]
+        assert np.array_equal(case.inputs["q0"], result.functions[0].cases[0].inputs["q0"])
+        assert isinstance(case.returned, tuple) and np.isnan(case.returned[0])
+        assert case.error == float("inf") and back.seed == 7 and back.notes == ["a note"]
+    assert repr(old) == repr(new)
+
+
+@pytest.mark.parametrize("returned", [
+    {"format": 2, "functions": []},                      # a dict shaped like a stored result
+    {"__ndarray__": [1], "dtype": "object", "shape": [1]},   # like a tag
+    "format", ["__tuple__", 1], {"__dict__": [["a", 1]]}, (), frozenset({"x"}), -0.0, 10**30,
+])
+def test_a_returned_value_comes_back_as_itself_not_as_a_record_or_a_tag(returned):
+    result = _result()
+    result.functions[0].cases[0].returned = returned
+    back = result_from_json(result_to_json(result)).functions[0].cases[0].returned
+    assert type(back) is type(returned) and back == returned
+    assert repr(back) == repr(returned)
+
+
+@pytest.mark.parametrize("text", [
+    '{"format":2,"assignment":"slerp","functions":{"a":1}}',
+    '{"format":2,"assignment":"slerp","functions":[{"function":"slerp","cases":7}]}',
+    '{"format":2,"assignment":"slerp","functions":[["not","a","record"]]}',
+    '{"format":2,"assignment":{"__ndarray__":[1],"dtype":"object","shape":[1]},"functions":[]}',
+])
+def test_a_malformed_stored_result_is_refused(text):
+    from autograder.student.wire import WireError
+
+    with pytest.raises(WireError):
+        result_from_json(text)
+
+
 @pytest.mark.parametrize("cell, expected", [
     ("test_clip_line", "clip_line"),
     ("test_TRIVIAL_REJECT_TEST", "TRIVIAL_REJECT_TEST"),

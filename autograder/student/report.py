@@ -8,6 +8,7 @@ and the class summary all read. They hold decoded values only (numbers, NumPy ar
 from __future__ import annotations
 
 import json
+import math
 from dataclasses import dataclass, field, fields
 from typing import Any
 
@@ -145,18 +146,54 @@ class AssignmentResult:
 MAX_RESULT_ELEMENTS = 2_000_000
 
 
+#: The layout of :func:`result_to_json`'s text; results of the first layout (every record a
+#: tagged dict of pairs) are still read.
+RESULT_FORMAT = 2
+
+
 def result_to_json(result: AssignmentResult) -> str:
     """``result`` as one line of JSON, its values in the kit's wire format (never pickle).
 
     Results cross process and machine boundaries (a pool worker, a Dask worker) and are kept in
-    the resume journal. Every value travels tagged (:mod:`.wire`): arrays keep dtype and shape,
-    tuples stay tuples, NaN survives, and a dict a submission returned stays a dict of pairs, so
-    no returned value can pass itself off as a tag.
+    the resume journal. The records are JSON objects of their fields; every field value that is
+    not a string, a boolean, ``None`` or a finite float travels tagged (:mod:`.wire`): arrays
+    keep dtype and shape, tuples stay tuples, NaN survives, and a dict a submission returned
+    stays a dict of pairs, so no returned value can pass itself off as a record or a tag.
     """
     from . import wire
 
-    return json.dumps(wire.encode(_as_plain(result), max_elements=MAX_RESULT_ELEMENTS),
-                      allow_nan=False, separators=(",", ":"))
+    budget = wire.Budget(MAX_RESULT_ELEMENTS)
+
+    def record(item, nested: str = "") -> dict:
+        return {f.name: _plain_field(getattr(item, f.name), wire.encode, budget)
+                for f in fields(item) if f.name != nested}
+
+    functions = []
+    for function in result.functions:
+        plain = record(function, "cases")
+        plain["cases"] = [record(case) for case in function.cases]
+        functions.append(plain)
+    plain = record(result, "functions")
+    plain["functions"] = functions
+    plain["format"] = RESULT_FORMAT
+    return json.dumps(plain, allow_nan=False, separators=(",", ":"))
+
+
+def _plain_field(value, encode, budget):
+    """A field's value as it is written: as it is when JSON holds it exactly, tagged otherwise
+    (``encode`` is :func:`.wire.encode`)."""
+    cls = type(value)
+    if value is None or cls is str or cls is bool or (cls is float and math.isfinite(value)):
+        return value
+    return encode(value, budget=budget)
+
+
+def _read_field(value, decode, budget):
+    """A field's value as :func:`_plain_field` wrote it (``decode`` is :func:`.wire.decode`)."""
+    cls = type(value)
+    if value is None or cls is str or cls is bool or (cls is float and math.isfinite(value)):
+        return value
+    return decode(value, budget=budget)
 
 
 def without_passed_values(result: AssignmentResult) -> AssignmentResult:
@@ -177,32 +214,29 @@ def without_passed_values(result: AssignmentResult) -> AssignmentResult:
     return replace(result, functions=functions, notes=list(result.notes))
 
 
-def _fields(record) -> dict:
-    return {f.name: getattr(record, f.name) for f in fields(record)}
-
-
-def _as_plain(result: AssignmentResult) -> dict:
-    """``dataclasses.asdict(result)`` without its deep copy of every value: the encoder that
-    reads this builds new data anyway, and the values are plain (inputs, answers, messages)."""
-    functions = []
-    for function in result.functions:
-        plain = _fields(function)
-        plain["cases"] = [_fields(case) for case in function.cases]
-        functions.append(plain)
-    plain = _fields(result)
-    plain["functions"] = functions
-    return plain
-
-
 def result_from_json(text: str) -> AssignmentResult:
-    """The :class:`AssignmentResult` that :func:`result_to_json` wrote."""
+    """The :class:`AssignmentResult` that :func:`result_to_json` wrote (in either layout)."""
     from . import wire
 
-    data = wire.decode(json.loads(text), max_elements=MAX_RESULT_ELEMENTS)
+    data = json.loads(text)
+    if isinstance(data, dict) and data.get("format") == RESULT_FORMAT:
+        budget = wire.Budget(MAX_RESULT_ELEMENTS)
+        data = _read_record(data, budget, ("functions",))
+        functions = []
+        for function in _list(data.get("functions")):
+            function = _read_record(function, budget, ("cases",))
+            function["cases"] = [_read_record(case, budget)
+                                 for case in _list(function.get("cases"))]
+            functions.append(function)
+        data["functions"] = functions
+    else:
+        data = wire.decode(data, max_elements=MAX_RESULT_ELEMENTS)
+    if not isinstance(data, dict):
+        raise wire.WireError("a result that is not a record")
     case_names = {f.name for f in fields(CaseResult)}
     function_names = {f.name for f in fields(FunctionResult)} - {"cases"}
     functions = []
-    for function in data["functions"]:
+    for function in _list(data["functions"]):
         cases = [CaseResult(**{k: v for k, v in case.items() if k in case_names})
                  for case in function["cases"]]
         values = {k: v for k, v in function.items() if k in function_names}
@@ -211,3 +245,22 @@ def result_from_json(text: str) -> AssignmentResult:
                             notes=list(data.get("notes", [])),
                             confinement=data.get("confinement", "bubblewrap"),
                             seed=data.get("seed"))
+
+
+def _list(value) -> list:
+    from . import wire
+
+    if not isinstance(value, list):
+        raise wire.WireError("a malformed result: a list was expected")
+    return value
+
+
+def _read_record(data, budget, nested: tuple = ()) -> dict:
+    """One record of the second layout: its fields read back, the ``nested`` lists of records
+    left for the caller."""
+    from . import wire
+
+    if not isinstance(data, dict):
+        raise wire.WireError("a malformed result: a record was expected")
+    return {name: value if name in nested else _read_field(value, wire.decode, budget)
+            for name, value in data.items() if name != "format"}

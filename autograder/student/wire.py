@@ -63,8 +63,11 @@ class WireError(ValueError):
     """A value that cannot be sent, or a message that is not valid tagged plain data."""
 
 
-class _Budget:
-    """Counts the scalars of one value so that a huge or self-referencing one is stopped early."""
+class Budget:
+    """Counts the scalars of one value so that a huge or self-referencing one is stopped early.
+
+    One budget can be shared by several values (pass it as ``budget=``), to cap them together.
+    """
 
     def __init__(self, max_elements: int):
         self.left = max_elements
@@ -90,7 +93,7 @@ def _encode_float(x: float):
     return {"__float__": "nan" if math.isnan(x) else ("inf" if x > 0 else "-inf")}
 
 
-def _encode_array(value: np.ndarray, budget: _Budget):
+def _encode_array(value: np.ndarray, budget: Budget):
     base = np.ndarray.view(value, np.ndarray)
     dtype = base.dtype
     if dtype.kind not in ARRAY_KINDS or dtype.fields is not None or dtype.subdtype is not None:
@@ -112,7 +115,8 @@ def _encode_nested(items, ndim: int, kind: str):
     return [_encode_nested(item, ndim - 1, kind) for item in items]
 
 
-def encode(value, *, max_depth: int = MAX_DEPTH, max_elements: int = MAX_ELEMENTS):
+def encode(value, *, max_depth: int = MAX_DEPTH, max_elements: int = MAX_ELEMENTS,
+           budget: Budget | None = None):
     """Turn plain data into JSON-ready tagged data.
 
     Parameters
@@ -121,6 +125,8 @@ def encode(value, *, max_depth: int = MAX_DEPTH, max_elements: int = MAX_ELEMENT
         See the module's table.
     max_depth, max_elements : int
         Caps on nesting and on the number of scalars.
+    budget : Budget, optional
+        A budget shared with other values, used instead of ``max_elements``.
 
     Returns
     -------
@@ -131,10 +137,10 @@ def encode(value, *, max_depth: int = MAX_DEPTH, max_elements: int = MAX_ELEMENT
     WireError
         For any other type (the message names it), or when a cap is exceeded.
     """
-    return _encode(value, max_depth, _Budget(max_elements))
+    return _encode(value, max_depth, budget if budget is not None else Budget(max_elements))
 
 
-def _encode(value, depth: int, budget: _Budget):
+def _encode(value, depth: int, budget: Budget):
     if depth < 0:
         raise WireError("the value is nested too deeply")
     budget.take()
@@ -227,8 +233,10 @@ def dumps(value, *, max_bytes: int = MAX_BYTES, **caps) -> str:
     return text
 
 
-def decode(data, *, max_depth: int = MAX_DEPTH, max_elements: int = MAX_ELEMENTS):
-    """Turn tagged data (parsed JSON) back into plain Python and NumPy values.
+def decode(data, *, max_depth: int = MAX_DEPTH, max_elements: int = MAX_ELEMENTS,
+           budget: Budget | None = None):
+    """Turn tagged data (parsed JSON) back into plain Python and NumPy values (``budget`` as
+    for :func:`encode`).
 
     Raises
     ------
@@ -236,10 +244,10 @@ def decode(data, *, max_depth: int = MAX_DEPTH, max_elements: int = MAX_ELEMENTS
         For an unknown tag, a malformed tag, a disallowed dtype, a shape that does not match the
         data, or a cap exceeded.
     """
-    return _decode(data, max_depth, _Budget(max_elements))
+    return _decode(data, max_depth, budget if budget is not None else Budget(max_elements))
 
 
-def _decode(data, depth: int, budget: _Budget):
+def _decode(data, depth: int, budget: Budget):
     if depth < 0:
         raise WireError("the value is nested too deeply")
     budget.take()
@@ -300,7 +308,7 @@ def _checked_dtype(name) -> np.dtype:
     return dtype
 
 
-def _decode_tag(data: dict, depth: int, budget: _Budget):
+def _decode_tag(data: dict, depth: int, budget: Budget):
     keys = set(data)
     if keys == {"__float__"}:
         return _decode_float(data)
@@ -339,7 +347,7 @@ def _decode_tag(data: dict, depth: int, budget: _Budget):
     raise WireError(f"an unknown tag {sorted(keys)[:3]}")
 
 
-def _flatten(items, ndim: int, kind: str, out: list, budget: _Budget) -> None:
+def _flatten(items, ndim: int, kind: str, out: list, budget: Budget) -> None:
     if ndim == 0:
         budget.take()
         if kind == "c":
@@ -361,7 +369,7 @@ def _flatten(items, ndim: int, kind: str, out: list, budget: _Budget) -> None:
         _flatten(item, ndim - 1, kind, out, budget)
 
 
-def _array_from(items, dtype: np.dtype, shape: list, budget: _Budget) -> np.ndarray:
+def _array_from(items, dtype: np.dtype, shape: list, budget: Budget) -> np.ndarray:
     size = math.prod(shape)
     if size > budget.left:
         raise WireError("the array has too many elements")

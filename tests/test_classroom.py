@@ -380,3 +380,32 @@ def test_grading_one_student_keeps_the_whole_class_in_the_reports(graded):
     again = grade_class(root, students=["ada"], regrade=True, workers=1, stream=io.StringIO())
     assert sorted(again.graded) == [("ada", "clipping"), ("ada", "slerp")]
     assert (root / "reports" / "grades.csv").read_text() == before
+
+
+@pytest.mark.parametrize("escape", ["\\udcff", "\\uDCFF", "\\uD800", "\\ud83d"])
+def test_a_hand_in_with_a_lone_surrogate_escape_is_read_with_it_replaced(escape):
+    import json
+
+    import nbformat
+
+    from autograder.classroom.autograded import read_notebook
+
+    nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_markdown_cell("x")])
+    text = json.dumps(nb).replace('"source": "x"', f'"source": "a{escape}b"')
+    read = read_notebook(text.encode("utf-8"))
+    assert read.cells[0].source == "a\ufffdb"
+    read.cells[0].source.encode("utf-8")          # strict: writable as it is
+
+
+def test_a_hand_in_without_escapes_is_read_as_nbformat_reads_it():
+    import json
+
+    import nbformat
+
+    from autograder.classroom.autograded import read_notebook
+
+    nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_markdown_cell("é 😀 \\u00e9 \\\\ud800")])
+    text = json.dumps(nb, ensure_ascii=False)
+    assert read_notebook(text.encode("utf-8")) == nbformat.reads(text, as_version=4)
+    pair = json.dumps(nb)                            # 😀 as the escaped pair \ud83d\ude00
+    assert read_notebook(pair.encode("utf-8")).cells[0].source == nb.cells[0].source

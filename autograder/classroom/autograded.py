@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import copy
 import os
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -66,15 +67,23 @@ def read_notebook(content: bytes | None):
     if content is None or len(content) > MAX_FILE_BYTES:
         return None
     try:
-        data = json.loads(content.decode("utf-8"))
+        text = content.decode("utf-8")
+        data = json.loads(text)
         if not isinstance(data, dict) or count_cells(data) > MAX_CELLS:
             return None
+        # Only a \ud800-\udfff escape makes a lone surrogate (UTF-8 cannot hold one): without
+        # one in the bytes, every string is encodable already and the text is read as it is.
+        if _SURROGATE_ESCAPE.search(content):
+            text = json.dumps(_encodable(data))
         invalid: dict = {}   # nbformat.reads validates once and only logs; this keeps the error
-        nb = nbformat.reads(json.dumps(_encodable(data)), as_version=4,
-                            capture_validation_error=invalid)
+        nb = nbformat.reads(text, as_version=4, capture_validation_error=invalid)
     except Exception:  # noqa: BLE001 - any unreadable notebook is replaced, not fatal
         return None
     return None if invalid else nb
+
+
+#: A JSON escape of a UTF-16 surrogate (a pair, or a lone one), in any case of hex digits.
+_SURROGATE_ESCAPE = re.compile(rb"\\u[dD][89abcdefABCDEF]")
 
 
 def _encodable(value):

@@ -22,4 +22,3 @@ def freeze_for_good() -> None:
     the process: for a worker process after its warm-up, whose imports stay to the end."""
     gc.collect()
     gc.freeze()
-

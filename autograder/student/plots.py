@@ -33,12 +33,13 @@ import os
 import re
 import textwrap
 import threading
+from math import cos, radians, sin
 from pathlib import Path
 from typing import Any, Callable
 
 import numpy as np
 from matplotlib import rc_context
-from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg
+from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg, get_hinting_flag
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Circle, Polygon, Rectangle
@@ -1228,10 +1229,6 @@ class _TextImageRenderer(RendererAgg):
     def draw_text(self, gc, x, y, s, prop, angle, ismath=False, mtext=None):
         if ismath:
             return super().draw_text(gc, x, y, s, prop, angle, ismath, mtext)
-        from math import cos, radians, sin
-
-        from matplotlib.backends.backend_agg import get_hinting_flag
-
         images = getattr(self._kept, "images", None)
         if images is None:
             images = self._kept.images = {}

@@ -165,7 +165,7 @@ def result_to_json(result: AssignmentResult) -> str:
     budget = wire.Budget(MAX_RESULT_ELEMENTS)
 
     def record(item, nested: str = "") -> dict:
-        return {f.name: _plain_field(getattr(item, f.name), wire.encode, budget)
+        return {f.name: _field(getattr(item, f.name), wire.encode, budget)
                 for f in fields(item) if f.name != nested}
 
     functions = []
@@ -179,21 +179,13 @@ def result_to_json(result: AssignmentResult) -> str:
     return json.dumps(plain, allow_nan=False, separators=(",", ":"))
 
 
-def _plain_field(value, encode, budget):
-    """A field's value as it is written: as it is when JSON holds it exactly, tagged otherwise
-    (``encode`` is :func:`.wire.encode`)."""
+def _field(value, convert, budget):
+    """A field's value as it is written (``convert`` is :func:`.wire.encode`) or read back
+    (:func:`.wire.decode`): as it is when JSON holds it exactly, through the wire otherwise."""
     cls = type(value)
     if value is None or cls is str or cls is bool or (cls is float and math.isfinite(value)):
         return value
-    return encode(value, budget=budget)
-
-
-def _read_field(value, decode, budget):
-    """A field's value as :func:`_plain_field` wrote it (``decode`` is :func:`.wire.decode`)."""
-    cls = type(value)
-    if value is None or cls is str or cls is bool or (cls is float and math.isfinite(value)):
-        return value
-    return decode(value, budget=budget)
+    return convert(value, budget=budget)
 
 
 def without_passed_values(result: AssignmentResult) -> AssignmentResult:
@@ -221,12 +213,18 @@ def result_from_json(text: str) -> AssignmentResult:
     data = json.loads(text)
     if isinstance(data, dict) and data.get("format") == RESULT_FORMAT:
         budget = wire.Budget(MAX_RESULT_ELEMENTS)
-        data = _read_record(data, budget, ("functions",))
+
+        def record(item, nested: str = "") -> dict:
+            if not isinstance(item, dict):
+                raise wire.WireError("a malformed result: a record was expected")
+            return {name: value if name == nested else _field(value, wire.decode, budget)
+                    for name, value in item.items()}
+
+        data = record(data, "functions")
         functions = []
         for function in _list(data.get("functions")):
-            function = _read_record(function, budget, ("cases",))
-            function["cases"] = [_read_record(case, budget)
-                                 for case in _list(function.get("cases"))]
+            function = record(function, "cases")
+            function["cases"] = [record(case) for case in _list(function.get("cases"))]
             functions.append(function)
         data["functions"] = functions
     else:
@@ -248,19 +246,9 @@ def result_from_json(text: str) -> AssignmentResult:
 
 
 def _list(value) -> list:
-    from . import wire
+    from .wire import WireError
 
     if not isinstance(value, list):
-        raise wire.WireError("a malformed result: a list was expected")
+        raise WireError("a malformed result: a list was expected")
     return value
 
-
-def _read_record(data, budget, nested: tuple = ()) -> dict:
-    """One record of the second layout: its fields read back, the ``nested`` lists of records
-    left for the caller."""
-    from . import wire
-
-    if not isinstance(data, dict):
-        raise wire.WireError("a malformed result: a record was expected")
-    return {name: value if name in nested else _read_field(value, wire.decode, budget)
-            for name, value in data.items() if name != "format"}
